@@ -1,10 +1,13 @@
 """Every built-in aircraft loads and carries the published numbers of its source.
 
-The expected values are read from shared/data/aircraft/reference_sets.json, whose
+The expected values are read from shared/data/aircraft/reference_sets.json (and
+scripts/published_sets.json for sets it does not hold), whose
 entries cite the books (Roskam Part I App. B; Nelson 2nd ed.; Etkin & Reid 3rd ed.).
 """
 
 import json
+import math
+from pathlib import Path
 
 import pytest
 
@@ -63,3 +66,30 @@ def test_navion_reproduces_nelson_xu():
     assert Xu_total == pytest.approx(Xu_nelson)
     assert Xu_nelson == pytest.approx(-0.045, abs=5e-4)
     assert G0 > 0
+
+
+LOCAL_SETS = Path(__file__).resolve().parents[2] / "scripts" / "published_sets.json"
+
+
+def test_local_published_sets_are_built_in_with_their_numbers():
+    # scripts/published_sets.json: Roskam Part I App. B Learjet 24 cruise (transcriptions cited there)
+    entry = next(e for e in json.loads(LOCAL_SETS.read_text())["aircraft"] if e["id"] == "learjet24_roskam_cruise")
+    inp = entry["inputs"]
+    ac = load_aircraft("learjet-24")
+    c = ac.condition()
+    assert ac.mass.mass * 9.80665 == pytest.approx(inp["W"] * LBF)
+    assert (ac.geometry.area, ac.geometry.span) == pytest.approx((inp["S"] * FT**2, inp["b"] * FT))
+    assert c.flight.airspeed == pytest.approx(inp["U1"] * FT)
+    assert c.flight.mach == pytest.approx(inp["M"], abs=2e-3)
+    assert c.flight.dynamic_pressure == pytest.approx(inp["qbar"] * PSF, rel=5e-3)
+    d = c.derivatives
+    assert (d.CL_alpha, d.Cm_alpha, d.Cm_q, d.Cl_da, d.Cn_dr, d.CTx_u) == (
+        inp["CLa"], inp["Cma"], inp["Cmq"], inp["Clda"], inp["Cndr"], inp["CTxu"])
+    # body-axis inertias rotated to stability axes by alpha1 (rotation about y, the closed form of
+    # Etkin & Reid eq. 4.9,2): Ixx_s = Ixx cos^2 a + Izz sin^2 a - Ixz sin 2a, Ixz_s = (Ixx - Izz)/2 sin 2a + Ixz cos 2a
+    a = math.radians(inp["alpha1_deg"])
+    Ixx, Izz, Ixz = inp["Ixx_B"], inp["Izz_B"], inp["Ixz_B"]
+    assert ac.mass.Ixx == pytest.approx((Ixx * math.cos(a) ** 2 + Izz * math.sin(a) ** 2 - Ixz * math.sin(2 * a))
+                                        * SLUG_FT2)
+    assert ac.mass.Ixz == pytest.approx((0.5 * (Ixx - Izz) * math.sin(2 * a) + Ixz * math.cos(2 * a)) * SLUG_FT2)
+    assert ac.mass.Iyy == pytest.approx(inp["Iyy_B"] * SLUG_FT2)

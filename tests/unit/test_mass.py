@@ -30,6 +30,14 @@ def test_rejects_impossible_mass_properties(kwargs, fragment):
         MassProperties.from_components(**kwargs)
 
 
+def test_triangle_rule_allows_the_rounding_of_published_inertias():
+    # Roskam Part I App. B, Learjet 24 cruise: Ixx 28000, Iyy 18800, Izz 47000, Ixz 1300 slug ft^2
+    # (body axes) is 0.8 % beyond the triangle limit, within the 1 % rounding allowance
+    MassProperties.from_components(1.0, 28000.0, 18800.0, 47000.0, Ixz=1300.0)
+    with pytest.raises(InputError, match="by 1.1 %"):       # just beyond the allowance
+        MassProperties.from_components(1.0, 1.0, 1.0, 2.0 / 0.989)
+
+
 def test_stability_axes_rotation_preserves_trace_and_matches_closed_form():
     # Etkin & Reid (3rd ed.) eq. 4.9,2 style rotation about y by alpha:
     # Ix' = Ix cos^2 a + Iz sin^2 a - Ixz sin 2a (positive-product convention)

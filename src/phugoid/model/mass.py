@@ -111,6 +111,10 @@ class MassProperties:
                 f"cg={self.cg.tolist()} m)")
 
 
+#: accepted violation of the triangle inequality, as a fraction of the largest principal moment
+TRIANGLE_TOLERANCE = 0.01
+
+
 def _check_physical(J: np.ndarray) -> None:
     """Reject tensors that no real mass distribution has (not positive definite, triangle rule)."""
     names = ("Ixx", "Iyy", "Izz")
@@ -126,9 +130,14 @@ def _check_physical(J: np.ndarray) -> None:
             f"inertia tensor is not positive definite (principal moments {principal.tolist()} kg m^2; "
             f"{values}, {products}). A product of inertia is too large for the moments: "
             "check the products' sign convention (J = [[Ixx,-Ixy,-Ixz],...]) and units.")
+    # A nearly planar airplane sits at the triangle limit (Izz = Ixx + Iyy for a flat body), and
+    # published inertias are rounded to 2-3 significant figures: Roskam's Learjet 24
+    # (28000 + 18800 vs 47000 slug ft^2, Ixz 1300) is 0.8 % beyond it. Accept up to 1 %.
     a, b, c = principal
-    slack = 1e-9 * c
+    slack = TRIANGLE_TOLERANCE * c
     if a + b < c - slack:
         raise InputError(
             f"inertia violates the triangle inequality: principal moments {a:.6g} + {b:.6g} < {c:.6g} kg m^2 "
-            f"({values}, {products}). No mass distribution has such moments; check the values.")
+            f"by {100 * (c - a - b) / c:.2g} % ({values}, {products}); more than the "
+            f"{100 * TRIANGLE_TOLERANCE:.0f} % that rounding of published values explains. No mass "
+            "distribution has such moments; check the values.")
