@@ -38,6 +38,16 @@ def test_triangle_rule_allows_the_rounding_of_published_inertias():
         MassProperties.from_components(1.0, 1.0, 1.0, 2.0 / 0.989)
 
 
+def test_hypothetical_variation_may_leave_the_triangle_rule_but_not_positive_definiteness():
+    m = MassProperties.from_components(1.0, 1.0, 1.0, 3.0, realizable=False)
+    assert m.realizable is False
+    assert m.with_mass(2.0).realizable is False and m.in_stability_axes(0.1).Iyy == 1.0
+    with pytest.raises(InputError, match="not positive definite"):
+        MassProperties.from_components(1.0, 10, 20, 25, Ixz=30, realizable=False)
+    with pytest.raises(InputError, match="triangle inequality"):
+        MassProperties.from_components(1.0, 1.0, 1.0, 3.0)
+
+
 def test_stability_axes_rotation_preserves_trace_and_matches_closed_form():
     # Etkin & Reid (3rd ed.) eq. 4.9,2 style rotation about y by alpha:
     # Ix' = Ix cos^2 a + Iz sin^2 a - Ixz sin 2a (positive-product convention)

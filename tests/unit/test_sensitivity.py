@@ -30,6 +30,7 @@ def test_one_call_geometry_to_modes(aircraft):
 
 
 def test_inertia_scalings(result):
+    assert result.notes == ()  # all five classic modes identified
     # short period: wn^2 ~ (Z_a M_q/U - M_a), both moment terms ~ 1/Iyy -> elasticity -1/2 (Etkin sec. 6.6)
     assert entry(result, "short_period", "natural_frequency_rad_s", "Iyy").elasticity == pytest.approx(-0.5, abs=0.08)
     # roll subsidence: tau = -Ixx / L_p-dimensional ~ Ixx -> elasticity +1
@@ -59,3 +60,14 @@ def test_ranking_and_tornado(result):
         result.tornado("nonexistent", "damping_ratio")
     d = result.to_dict()
     assert d["entries"][0]["parameter"] == ranked[0].parameter
+
+
+def test_inertia_variations_of_a_nearly_flat_airplane():
+    # Roskam's Learjet 24 sits at the triangle limit (Izz ~ Ixx + Iyy): scaling Ixx down by the
+    # central-difference step leaves the rule, which a hypothetical variation may do
+    # (with its estimated Cn_beta of about 0 the lateral modes are not identified, so the
+    # longitudinal ones carry the check)
+    res = sensitivity(load_aircraft("learjet-24"))
+    assert entry(res, "short_period", "natural_frequency_rad_s", "Iyy").elasticity == pytest.approx(-0.5, abs=0.08)
+    assert entry(res, "short_period", "natural_frequency_rad_s", "Ixx").elasticity == 0.0
+    assert "dutch_roll" in res.notes[0] and "roll" in res.notes[0]

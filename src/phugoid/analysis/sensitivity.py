@@ -46,10 +46,12 @@ def _move_x(surface, dx):
 
 
 def _scaled_mass(mass: MassProperties, **factors) -> MassProperties:
+    """``mass`` with moments of inertia scaled one at a time: a hypothetical variation, which
+    for a nearly flat airplane (Izz close to Ixx + Iyy) can leave the triangle rule."""
     comps = {k: getattr(mass, k) for k in ("Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")}
     for k, f in factors.items():
         comps[k] *= f
-    return MassProperties.from_components(mass.mass, cg=mass.cg, **comps)
+    return MassProperties.from_components(mass.mass, cg=mass.cg, realizable=False, **comps)
 
 
 def default_parameters(geometry: AircraftGeometry, mass: MassProperties) -> list[Parameter]:
@@ -102,6 +104,9 @@ class SensitivityEntry:
     high_parameter: float
 
 
+CLASSIC_MODES = ("short_period", "phugoid", "roll", "spiral", "dutch_roll")
+
+
 @dataclass(frozen=True)
 class SensitivityResult:
     """All sensitivities of ``aircraft`` at ``condition``; ``baseline`` mode -> metric -> value."""
@@ -111,6 +116,7 @@ class SensitivityResult:
     baseline: dict
     entries: tuple[SensitivityEntry, ...]
     parameters: tuple[str, ...]
+    notes: tuple[str, ...] = ()
 
     def ranked(self, mode: str | None = None, metric: str | None = None) -> list[SensitivityEntry]:
         """Entries sorted by decreasing |elasticity| (optionally of one mode and metric)."""
@@ -130,7 +136,7 @@ class SensitivityResult:
 
     def to_dict(self) -> dict:
         return {"aircraft": self.aircraft, "condition": self.condition, "baseline": self.baseline,
-                "parameters": list(self.parameters),
+                "parameters": list(self.parameters), "notes": list(self.notes),
                 "entries": [e.__dict__ for e in self.ranked()]}
 
 
@@ -196,5 +202,9 @@ def sensitivity(aircraft: Aircraft, condition: str | None = None, *, parameters:
                 entries.append(SensitivityEntry(mode, metric, p.name, p.unit, y0, dydp, el,
                                                 lo.get(mode, {}).get(metric), hi.get(mode, {}).get(metric),
                                                 p.value - big, p.value + big))
+    missing = [m for m in CLASSIC_MODES if m not in base
+               and not (m in ("roll", "spiral") and "roll_spiral" in base)]
+    notes = (f"no sensitivity of the {', '.join(missing)} mode(s): not identified among the modes of the "
+             "estimated derivatives at the baseline",) if missing else ()
     return SensitivityResult(aircraft.id or aircraft.name, cond.name, base, tuple(entries),
-                             tuple(p.name for p in params))
+                             tuple(p.name for p in params), notes)

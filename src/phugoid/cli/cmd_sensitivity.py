@@ -26,4 +26,6 @@ def run(args) -> int:
     rows = [(e.mode, e.metric, e.parameter, e.baseline, e.elasticity, e.low, e.high)
             for e in res.ranked()[: max(args.top, 1)]]
     print(table(rows, ("mode", "metric", "parameter", "baseline", "elasticity", "low end", "high end")))
+    for note in res.notes:
+        print(f"  note: {note}")
     return 0

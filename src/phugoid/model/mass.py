@@ -27,11 +27,15 @@ class MassProperties:
 
     ``cg`` is the CG position in body axes (x forward, y right, z down) relative to
     the aircraft's reference point [m]. Build one with :meth:`from_components`.
+    ``realizable=False`` (for hypothetical variations such as one moment of inertia
+    scaled in a sensitivity study) skips the triangle rule; positive definiteness is
+    always required.
     """
 
     mass: float
     inertia: np.ndarray
     cg: np.ndarray = field(default_factory=lambda: _frozen(np.zeros(3)))
+    realizable: bool = field(default=True, repr=False, compare=False)
 
     def __post_init__(self):
         mass = check_finite("mass", self.mass, positive=True,
@@ -44,7 +48,7 @@ class MassProperties:
         if not np.allclose(inertia, inertia.T, rtol=1e-12, atol=1e-9 * np.abs(inertia).max()):
             raise InputError(f"inertia tensor must be symmetric, got {inertia.tolist()}")
         inertia = 0.5 * (inertia + inertia.T)
-        _check_physical(inertia)
+        _check_physical(inertia, triangle=self.realizable)
         cg = np.array(self.cg, dtype=float).reshape(-1)
         if cg.shape != (3,) or not np.all(np.isfinite(cg)):
             raise InputError(f"cg must be three finite body-axis coordinates [m], got {self.cg!r}")
@@ -55,10 +59,10 @@ class MassProperties:
     @classmethod
     def from_components(cls, mass: float, Ixx: float, Iyy: float, Izz: float,
                         Ixy: float = 0.0, Ixz: float = 0.0, Iyz: float = 0.0,
-                        cg=(0.0, 0.0, 0.0)) -> "MassProperties":
+                        cg=(0.0, 0.0, 0.0), realizable: bool = True) -> "MassProperties":
         """Build from moments and products of inertia [kg m^2] (positive-product convention)."""
         J = np.array([[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], [-Ixz, -Iyz, Izz]], dtype=float)
-        return cls(mass=mass, inertia=J, cg=cg)
+        return cls(mass=mass, inertia=J, cg=cg, realizable=realizable)
 
     @property
     def Ixx(self) -> float:
@@ -94,7 +98,7 @@ class MassProperties:
     def rotated(self, C: np.ndarray) -> "MassProperties":
         """Mass properties in axes rotated by the DCM ``C`` (v_new = C v_old)."""
         C = np.asarray(C, dtype=float)
-        return MassProperties(self.mass, C @ self.inertia @ C.T, C @ self.cg)
+        return MassProperties(self.mass, C @ self.inertia @ C.T, C @ self.cg, self.realizable)
 
     def in_stability_axes(self, alpha: float) -> "MassProperties":
         """Mass properties in stability axes, x rotated by ``alpha`` [rad] from body x."""
@@ -103,7 +107,7 @@ class MassProperties:
         return self.rotated(C_sb)
 
     def with_mass(self, mass: float) -> "MassProperties":
-        return MassProperties(mass, self.inertia, self.cg)
+        return MassProperties(mass, self.inertia, self.cg, self.realizable)
 
     def __repr__(self) -> str:
         return (f"MassProperties(mass={self.mass:.6g} kg, Ixx={self.Ixx:.6g}, Iyy={self.Iyy:.6g}, "
@@ -115,8 +119,9 @@ class MassProperties:
 TRIANGLE_TOLERANCE = 0.01
 
 
-def _check_physical(J: np.ndarray) -> None:
-    """Reject tensors that no real mass distribution has (not positive definite, triangle rule)."""
+def _check_physical(J: np.ndarray, triangle: bool = True) -> None:
+    """Reject tensors that no real mass distribution has (not positive definite, or, with
+    ``triangle``, beyond the triangle rule)."""
     names = ("Ixx", "Iyy", "Izz")
     values = ", ".join(f"{n}={J[i, i]:.6g}" for i, n in enumerate(names))
     products = f"Ixy={-J[0, 1]:.6g}, Ixz={-J[0, 2]:.6g}, Iyz={-J[1, 2]:.6g}"
@@ -135,7 +140,7 @@ def _check_physical(J: np.ndarray) -> None:
     # (28000 + 18800 vs 47000 slug ft^2, Ixz 1300) is 0.8 % beyond it. Accept up to 1 %.
     a, b, c = principal
     slack = TRIANGLE_TOLERANCE * c
-    if a + b < c - slack:
+    if triangle and a + b < c - slack:
         raise InputError(
             f"inertia violates the triangle inequality: principal moments {a:.6g} + {b:.6g} < {c:.6g} kg m^2 "
             f"by {100 * (c - a - b) / c:.2g} % ({values}, {products}); more than the "
