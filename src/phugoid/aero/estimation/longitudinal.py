@@ -131,7 +131,8 @@ def configure(geometry: AircraftGeometry, mach: float, *, S: float | None = None
     cfg.wb_slope = cfg.K_WB * cfg.wing_slope * w.area / cfg.S
     cfg.tail_slope = _slope(cfg, ht.aspect_ratio, ht.sweep_at(0.5), ht.sweep_at(0.25), cfg.tail_section_slope, mach)
     if ht.dynamic_pressure_ratio is None:
-        cfg.note("horizontal_tail.dynamic_pressure_ratio not given: 0.9 used (conventional low tail)")
+        cfg.note("horizontal_tail.dynamic_pressure_ratio not given: 0.9 used, whatever the tail's height "
+                 "(give it for a tail out of the wing wake, e.g. a T-tail, where it is near 1)")
         cfg.eta_h = 0.9
     else:
         cfg.eta_h = ht.dynamic_pressure_ratio
