@@ -9,6 +9,7 @@ committed as package data, each carrying its source, units, axes and sign conven
 from __future__ import annotations
 
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -66,11 +67,9 @@ LOCAL_SETS = ROOT / "scripts" / "published_sets.json"  # published sets the shar
 def stability_axis_inertia(inp: dict) -> dict:
     """Ixx, Iyy, Izz, Ixz [slug ft^2] in stability axes: the given ones, or Roskam's body-axis
     values (Ixx_B ...) rotated by alpha1 (MassProperties.in_stability_axes)."""
-    if "Ixx_B" not in inp:
-        return {k: inp.get(k, inp.get(k.replace("xx", "x").replace("yy", "y").replace("zz", "z"), 0.0))
-                for k in ("Ixx", "Iyy", "Izz", "Ixz")}
-    import math
-
+    if "Ixx_B" not in inp:  # stability-axis values; Nelson's set names them Ix, Iy, Iz
+        return {"Ixx": inp.get("Ixx", inp.get("Ix")), "Iyy": inp.get("Iyy", inp.get("Iy")),
+                "Izz": inp.get("Izz", inp.get("Iz")), "Ixz": inp.get("Ixz", 0.0)}
     from phugoid.model import MassProperties
     from phugoid.units import SLUG_FT2
     J = [[inp["Ixx_B"], 0.0, -inp["Ixz_B"]], [0.0, inp["Iyy_B"], 0.0], [-inp["Ixz_B"], 0.0, inp["Izz_B"]]]
