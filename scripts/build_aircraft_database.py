@@ -53,11 +53,13 @@ SPECS = {
                                       hq_class="III", category="C",
                                       description="power approach, sea level, M 0.198"),
     "b747_roskamJ_FC2_20kft_M065": dict(id="b747-200-fc2", condition="fc2-cruise-20kft", altitude="20000 ft",
-                                        hq_class="III", category="B",
+                                        hq_class="III", category="B", components="b747-200",
                                         description="cruise, 20,000 ft, M 0.65"),
     "b747_roskamJ_FC3_40kft_M090": dict(id="b747-200-fc3", condition="fc3-cruise-40kft", altitude="40000 ft",
-                                        hq_class="III", category="B",
+                                        hq_class="III", category="B", components="b747-200",
                                         description="cruise, 40,000 ft, M 0.90"),
+    # components: the file of scripts/aircraft_components/ (default: the id); the 747's two clean
+    # conditions share one airplane, FC1 (flaps and gear down, not modelled by the estimator) has none
     "learjet24_roskam_cruise": dict(id="learjet-24", condition="cruise-40kft", altitude="40000 ft", hq_class="II",
                                     category="B", description="cruise, 40,000 ft, M 0.70, maximum weight"),
 }
@@ -158,7 +160,7 @@ def write(entry: dict) -> tuple[str, str]:
               f"category = {q(spec['category'])}  # MIL-F-8785C 1.4: B cruise, C approach and landing",
               *cond_extra, "",
               "[condition.derivatives]", *derivs, ""]
-    components = ROOT / "scripts" / "aircraft_components" / f"{spec['id']}.toml"
+    components = ROOT / "scripts" / "aircraft_components" / f"{spec.get('components', spec['id'])}.toml"
     if components.exists():
         lines += ["", components.read_text(encoding="utf-8")]
     return spec["id"], "\n".join(lines)

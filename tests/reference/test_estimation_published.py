@@ -8,7 +8,7 @@ src/phugoid/data/aircraft/ (their values are checked against shared/data/aircraf
 reference_sets.json and scripts/published_sets.json by test_builtin_database.py).
 
 Component geometry: the ``[components]`` table of each built-in file, generated from
-scripts/aircraft_components/<id>.toml, where every input line carries its provenance:
+scripts/aircraft_components/<file>.toml, where every input line carries its provenance:
 P printed with the derivative set or in another publication (named), D the Navion and
 Learjet Digital-DATCOM input decks of Greiner & Mohammed (Embry-Riddle, 2008), derived by
 scripts/datcom_deck_geometry.py, D-fit a shape-model parameter fitted to a deck, E estimated
@@ -35,6 +35,14 @@ from phugoid.units import FT
 
 AIRCRAFT = ("cessna-182", "navion", "b747-200-fc2", "learjet-24")
 COMPONENT_SOURCES = Path(__file__).resolve().parents[2] / "scripts" / "aircraft_components"
+
+
+def component_source(ac_id: str) -> Path:
+    """scripts/aircraft_components/<file>.toml of a built-in aircraft (as the generator maps it)."""
+    from scripts.build_aircraft_database import SPECS
+
+    spec = next(s for s in SPECS.values() if s["id"] == ac_id)
+    return COMPONENT_SOURCES / f"{spec.get('components', ac_id)}.toml"
 
 #: relative error bands |estimate/published - 1| (docs/estimation-accuracy.md, "Why these bands")
 BANDS = {"CL_alpha": 0.20, "Cm_alpha": 0.65, "Cm_q": 0.55, "CL_alphadot": 0.70, "CL_de": 0.55, "Cm_de": 0.45,
@@ -72,7 +80,7 @@ def results():
 def test_every_geometry_input_states_its_provenance(ac_id):
     # each value line of the component source carries P, D, D-fit or E (settings excepted)
     settings = {"type", "count", "position", "sweep_chord"}
-    for line in (COMPONENT_SOURCES / f"{ac_id}.toml").read_text(encoding="utf-8").splitlines():
+    for line in component_source(ac_id).read_text(encoding="utf-8").splitlines():
         key = line.split("=", 1)[0].strip()
         if "=" in line and not line.lstrip().startswith("#") and key not in settings:
             assert PROVENANCE.search(line), line
@@ -81,7 +89,7 @@ def test_every_geometry_input_states_its_provenance(ac_id):
 @pytest.mark.parametrize("ac_id", AIRCRAFT)
 def test_built_in_files_carry_the_current_component_sources(ac_id):
     # guards against editing scripts/aircraft_components without rerunning the generator
-    source = tomllib.loads((COMPONENT_SOURCES / f"{ac_id}.toml").read_text(encoding="utf-8"))["components"]
+    source = tomllib.loads(component_source(ac_id).read_text(encoding="utf-8"))["components"]
     built = component_geometry(load_aircraft(ac_id))
     assert read_component_geometry(source, ac_id) == built
 
@@ -150,7 +158,7 @@ def test_deck_inputs_are_those_derived_from_the_deck(ac_id, deck):
     from scripts.datcom_deck_geometry import derive
 
     ref = derive(deck)
-    comp = tomllib.loads((COMPONENT_SOURCES / f"{ac_id}.toml").read_text(encoding="utf-8"))["components"]
+    comp = tomllib.loads(component_source(ac_id).read_text(encoding="utf-8"))["components"]
     pairs = {("wing", "taper_ratio"): "wing.taper", ("horizontal_tail", "span"): "ht.span_ft",
              ("horizontal_tail", "taper_ratio"): "ht.taper", ("vertical_tail", "span"): "vt.exposed_span_ft",
              ("vertical_tail", "taper_ratio"): "vt.taper", ("vertical_tail", "z_root"): "vt.z_root_ft",
@@ -168,3 +176,17 @@ def test_deck_inputs_are_those_derived_from_the_deck(ac_id, deck):
             table = table[p]
         value = float(str(table).split()[0])
         assert value == pytest.approx(ref[key], rel=0.01, abs=0.006), (ac_id, path)
+
+
+def test_transonic_condition_is_flagged_and_the_mach_trend_of_the_lift_slope_follows():
+    # Roskam Airplane J, the same airplane at FC2 (M 0.65) and FC3 (M 0.90): published CL_alpha
+    # 4.4 and 5.5 per rad (ratio 1.25). FC3 is beyond the wing's drag-divergence Mach number, so
+    # the estimate says the subsonic methods do not apply; the lift slope's Mach factor (DATCOM
+    # 4.1.3.2) still gives the rise within 15 % of the published ratio (two CL_alpha estimates
+    # each within the +-20 % band, on one geometry: much of their error cancels in the ratio)
+    fc2, fc3 = (estimate_aircraft(load_aircraft(a)) for a in ("b747-200-fc2", "b747-200-fc3"))
+    assert not any("drag-divergence" in n for n in fc2.assumptions)
+    assert any("drag-divergence" in n for n in fc3.assumptions)
+    ratio = fc3.derivatives.CL_alpha / fc2.derivatives.CL_alpha
+    assert ratio == pytest.approx(5.5 / 4.4, rel=0.15)
+    assert ratio > 1.05

@@ -34,11 +34,14 @@ class DragPolar:
     sweep: float
     thickness_ratio: float
 
+    def divergence_mach(self, CL: float) -> float:
+        """Drag-divergence Mach number at ``CL`` [-] (Korn's equation)."""
+        c = math.cos(self.sweep)
+        return KORN_TECHNOLOGY_FACTOR / c - self.thickness_ratio / c**2 - CL / (10.0 * c**3)
+
     def wave(self, mach: float, CL: float) -> float:
         """Wave drag coefficient [-] (Korn-Lock)."""
-        c = math.cos(self.sweep)
-        m_dd = KORN_TECHNOLOGY_FACTOR / c - self.thickness_ratio / c**2 - CL / (10.0 * c**3)
-        m_cr = m_dd - (0.1 / 80.0) ** (1.0 / 3.0)
+        m_cr = self.divergence_mach(CL) - (0.1 / 80.0) ** (1.0 / 3.0)
         return 20.0 * (mach - m_cr) ** 4 if mach > m_cr else 0.0
 
     def CD(self, CL: float, mach: float = 0.0) -> float:

@@ -143,6 +143,11 @@ def estimate(geometry: AircraftGeometry, flight: FlightCondition, *, weight: flo
     polar = drag_polar(geometry, S=cfg.S, density=flight.density, airspeed=flight.airspeed,
                        viscosity=float(atm.dynamic_viscosity), mach=mach, notes=cfg.assumptions)
     cd1 = polar.CD(CL1, mach)
+    m_dd = polar.divergence_mach(CL1)
+    if mach > m_dd:
+        cfg.note(f"Mach {mach:.3f} is above the wing's drag-divergence Mach number {m_dd:.3f} (Korn): the "
+                 "subsonic lift, moment and lateral methods do not model transonic flow (shock-induced lift "
+                 "and moment changes, tuck); expect larger errors, see docs/estimation-accuracy.md")
     lat, lat_inter = lateral_derivatives(cfg, CL1, polar.components["wing"], alpha1)
 
     ctx1 = cd1 if geometry.propulsion.kind != "glider" else 0.0
@@ -162,7 +167,7 @@ def estimate(geometry: AircraftGeometry, flight: FlightCondition, *, weight: flo
 
     ht, w = geometry.horizontal_tail, geometry.wing
     inter = {
-        "mach": mach, "CL1": CL1, "alpha_trim_rad": alpha1, "elevator_trim_rad": de1,
+        "mach": mach, "drag_divergence_mach": m_dd, "CL1": CL1, "alpha_trim_rad": alpha1, "elevator_trim_rad": de1,
         "wing_lift_slope_per_rad": cfg.wing_slope, "wing_lift_slope_M0_per_rad": cfg.wing_slope_M0,
         "wing_body_factor_K_WB": cfg.K_WB, "wing_body_lift_slope_per_rad": cfg.wb_slope,
         "htail_lift_slope_per_rad": cfg.tail_slope, "vtail_lift_slope_per_rad": cfg.fin_slope,
