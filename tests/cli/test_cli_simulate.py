@@ -102,3 +102,31 @@ def test_condition_is_chosen_by_name(capsys):
     assert d["final"]["altitude_m"] == pytest.approx(0.0, abs=1.0)  # the Navion's condition is at sea level
     code, out, err = run(capsys, "cessna-182", "--condition", "landing", "--duration", "0.5")
     assert code == 1 and "no condition 'landing'" in err and "cruise" in err
+
+
+def test_turbulence_is_seeded_and_gusts_follow_the_spec(capsys):
+    args = ("cessna-182", "--duration", "2", "--output-rate", "10", "--json", "--turbulence", "moderate")
+    a, b, c = (json.loads(run(capsys, *args, *extra)[1]) for extra in ((), (), ("--seed", "2")))
+    assert a["turbulence"] == "moderate" and a["turbulence_seed"] == 1
+    assert a["max"] == b["max"] and a["max"]["alpha_rad"] != c["max"]["alpha_rad"]
+    # an upgust (air moving up, body w negative) raises the load factor; the calm run stays at 1
+    code, out, err = run(capsys, "cessna-182", "--duration", "2", "--json", "--gust", "w:-3m/s:30m@0.5s")
+    assert code == 0, err
+    d = json.loads(out)
+    assert d["gusts"] == ["w:-3m/s:30m@0.5s"] and d["max"]["nz"] > 1.2
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (("--gust", "x:3m/s:30m"), "AXIS u, v or w"),
+    (("--gust", "w:3:30m"), "has no unit"),
+    (("--wind-20ft", "20kt"), "only applies with --turbulence"),
+])
+def test_disturbance_errors(capsys, argv, fragment):
+    code, out, err = run(capsys, "cessna-182", "--duration", "1", *argv)
+    assert code != 0 and fragment in err
+
+
+def test_unknown_turbulence_severity_is_an_argparse_error(capsys):
+    with pytest.raises(SystemExit):
+        main(["simulate", "cessna-182", "--turbulence", "extreme"])
+    assert "invalid choice" in capsys.readouterr().err

@@ -31,6 +31,16 @@ def register(sub) -> None:
     p.add_argument("--altitude-floor", default="0m", metavar="ALT",
                    help="end the run below this altitude, with its unit (default 0m; negative: --altitude-floor=-50m; "
                         "'none' to disable)")
+    p.add_argument("--turbulence", choices=("light", "moderate", "severe"),
+                   help="Dryden turbulence of MIL-F-8785C sec. 3.7 at the condition's altitude (taken as height "
+                        "above the ground) and airspeed")
+    p.add_argument("--seed", type=int, default=1, help="random seed of the turbulence (default 1: runs repeat)")
+    p.add_argument("--wind-20ft", metavar="SPEED",
+                   help="with --turbulence below 2000 ft: wind speed at 20 ft with its unit (default by severity: "
+                        "15, 30, 45 kt)")
+    p.add_argument("--gust", action="append", default=[], metavar="AXIS:AMPLITUDE:LENGTH[@START]",
+                   help="MIL-F-8785C 1-cosine discrete gust along body axis u, v or w (air velocity, w positive "
+                        "down: an upgust is negative), e.g. w:-3m/s:30m@2s (repeatable)")
     p.add_argument("--csv", metavar="FILE", help="write the time history to FILE (header with units)")
     p.add_argument("--plot", metavar="FILE.png", help="plot the main outputs to an image file")
     p.add_argument("--plot-columns", metavar="A,B,..", help="columns to plot (default: V, alpha, theta, q, ...)")
@@ -66,6 +76,9 @@ def run(args) -> int:
     if args.series and not args.json:
         raise InputError("--series only applies with --json")
     dynamics = build_dynamics(args.aircraft, args.condition)
+    disturbance = _disturbance(args, duration)
+    if disturbance is not None:
+        dynamics.turbulence = disturbance
     inputs = parse_inputs(args.input, names=dynamics.input_names, units=dynamics.input_units)
     events = (Divergence(), Validity())
     if args.altitude_floor.strip().lower() != "none":
@@ -84,6 +97,9 @@ def run(args) -> int:
           f"{'success' if th.success else 'ENDED EARLY'}: {th.message}")
     if args.input:
         print("inputs: " + "  ".join(args.input))
+    if args.turbulence or args.gust:
+        print("disturbances: " + "  ".join(([f"{args.turbulence} Dryden turbulence (seed {args.seed})"]
+                                             if args.turbulence else []) + [f"gust {g}" for g in args.gust]))
     rows = []
     summary = th.to_dict()
     shown = [c for c in _MAIN if c in th] or [c for c in th.names if c != "time"]
@@ -98,6 +114,48 @@ def run(args) -> int:
     if args.plot:
         print(f"wrote {args.plot}")
     return 0 if th.success else 3
+
+
+def _disturbance(args, duration: float):
+    """The turbulence model of --turbulence and --gust (None without them)."""
+    if not args.turbulence and not args.gust:
+        if args.wind_20ft:
+            from ..errors import InputError
+            raise InputError("--wind-20ft only applies with --turbulence")
+        return None
+    from ..core.turbulence import CombinedTurbulence, DiscreteGust, DrydenTurbulence, mil_f_8785c_parameters
+    from ..io.aircraft_file import load_aircraft
+    from .output import quantity_arg
+
+    aircraft = load_aircraft(args.aircraft)
+    flight = aircraft.condition(args.condition).flight
+    models = []
+    if args.turbulence:
+        w20 = quantity_arg(args.wind_20ft, "speed", "--wind-20ft") if args.wind_20ft else None
+        params = mil_f_8785c_parameters(flight.altitude, args.turbulence, wind_20ft=w20)
+        models.append(DrydenTurbulence(params, flight.airspeed, aircraft.geometry.span, duration + 1.0,
+                                       seed=args.seed))
+    for spec in args.gust:
+        models.append(_gust(spec, flight.airspeed))
+    return models[0] if len(models) == 1 else CombinedTurbulence(*models)
+
+
+def _gust(spec: str, airspeed: float):
+    """A DiscreteGust from ``AXIS:AMPLITUDE:LENGTH[@START]``."""
+    from ..core.turbulence import DiscreteGust
+    from ..errors import InputError
+    from .output import quantity_arg
+
+    body, _, start = spec.partition("@")
+    parts = body.split(":")
+    if len(parts) != 3 or parts[0].strip() not in ("u", "v", "w"):
+        raise InputError(f"--gust {spec!r}: expected AXIS:AMPLITUDE:LENGTH[@START] with AXIS u, v or w, "
+                         "e.g. w:-3m/s:30m@2s")
+    amplitude = [0.0, 0.0, 0.0]
+    amplitude["uvw".index(parts[0].strip())] = quantity_arg(parts[1], "speed", f"--gust {spec!r} amplitude")
+    length = quantity_arg(parts[2], "length", f"--gust {spec!r} length")
+    t0 = _seconds(start, f"--gust {spec!r} start") if start else 0.0
+    return DiscreteGust(tuple(amplitude), length, airspeed, start=t0)
 
 
 def _seconds(text: str, option: str) -> float:
@@ -128,6 +186,8 @@ def _json_summary(th, args, method, dt, duration) -> dict:
         "aircraft": args.aircraft,
         "condition": args.condition,
         "inputs": list(args.input),
+        "turbulence": args.turbulence, "turbulence_seed": args.seed if args.turbulence else None,
+        "gusts": list(args.gust),
         "method": method,
         "dt_s": dt,
         "duration_s": duration,

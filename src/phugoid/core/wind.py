@@ -33,7 +33,8 @@ subtracted from the air-relative velocity, the gust rates from the body rates se
 by the aerodynamic damping terms. Gusts do not enter the angle-of-attack rate
 (a gust model that wants that must be a state of its own). A model must be a pure
 function of its arguments (e.g. a pre-generated frozen field interpolated in time),
-because integrators evaluate it at trial points.
+because integrators evaluate it at trial points. Models: :mod:`phugoid.core.turbulence`
+(MIL-F-8785C Dryden turbulence, 1-cosine discrete gust, their sum).
 """
 
 from __future__ import annotations

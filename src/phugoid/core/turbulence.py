@@ -1,0 +1,310 @@
+"""Atmospheric turbulence and discrete gusts of MIL-F-8785C sec. 3.7, for the turbulence
+seam of :class:`phugoid.dynamics.AircraftDynamics` (see :mod:`phugoid.core.wind`).
+
+Dryden model (MIL-F-8785C 3.7.2-3.7.3, the frozen field flown through at the airspeed V;
+spatial frequency Omega = omega / V; one-sided spectra, each integrating to its variance)::
+
+    Phi_u(Omega) = sigma_u^2 (2 L_u / pi) / (1 + (L_u Omega)^2)
+    Phi_v(Omega) = sigma_v^2 (L_v / pi) (1 + 3 (L_v Omega)^2) / (1 + (L_v Omega)^2)^2     (w alike)
+    Phi_p(Omega) = sigma_w^2 / L_w * 0.8 (pi L_w / (4 b))^(1/3) / (1 + (4 b Omega / pi)^2)
+    q_g = (s / V) / (1 + 4 b s / (pi V)) w_g,     r_g = -(s / V) / (1 + 3 b s / (pi V)) v_g
+
+(the q_g, r_g signs of MIL-HDBK-1797; ``b`` the wing span). The gust velocities and rates
+are along the body axes (the airplane flies along its x axis through the field), in the
+sense of a velocity of the air: they are subtracted from the airplane's air-relative
+velocity and body rates.
+
+Scale lengths and intensities (MIL-F-8785C 3.7.2.1, 3.7.2.2, Figs. 7, 10, 11; h in ft):
+
+* low altitude, h <= 1000 ft: L_w = h, L_u = L_v = h / (0.177 + 0.000823 h)^1.2,
+  sigma_w = 0.1 W20 (W20 the wind speed at 20 ft: light 15 kt, moderate 30 kt, severe
+  45 kt, Fig. 9), sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4;
+* medium and high altitude, h >= 2000 ft: L_u = L_v = L_w = 1750 ft, sigma_u = sigma_v =
+  sigma_w from the probability-of-exceedance curves of Fig. 7 (:data:`EXCEEDANCE_TABLE`;
+  light 1e-2, moderate 1e-3, severe 1e-5);
+* between 1000 and 2000 ft: linear in h between the two (as MIL-HDBK-1797 suggests).
+
+The time series is generated once (exact discretization of the shaping filters, run in for
+ten of their slowest time constants so that it is stationary from t = 0; seeded) and
+interpolated linearly in time, so the model is a pure function of
+its arguments, as the integrators need.
+
+Discrete gust (MIL-F-8785C 3.7.4): ``v = v_m / 2 (1 - cos(pi x / d_m))`` over the first
+``d_m`` of distance ``x`` flown after its start, ``v_m`` beyond.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError, check_finite
+from .wind import GustSample
+
+FT = 0.3048
+KT = 1852.0 / 3600.0
+
+#: MIL-F-8785C Fig. 7, turbulence intensity sigma [ft/s] against altitude [ft] for the
+#: probability-of-exceedance curves; as transcribed in JSBSim's FGWinds (src/models/
+#: atmosphere/FGWinds.cpp, "Figure 7 from p. 49 of MIL-F-8785C")
+EXCEEDANCE_ALTITUDES_FT = (500.0, 1750.0, 3750.0, 7500.0, 15000.0, 25000.0, 35000.0, 45000.0, 55000.0,
+                           65000.0, 75000.0, 80000.0)
+EXCEEDANCE_TABLE = {
+    2e-1: (3.2, 2.2, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    1e-1: (4.2, 3.6, 3.3, 1.6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    1e-2: (6.6, 6.9, 7.4, 6.7, 4.6, 2.7, 0.4, 0.0, 0.0, 0.0, 0.0, 0.0),
+    1e-3: (8.6, 9.6, 10.6, 10.1, 8.0, 6.6, 5.0, 4.2, 2.7, 0.0, 0.0, 0.0),
+    1e-4: (11.8, 13.0, 16.0, 15.1, 11.6, 9.7, 8.1, 8.2, 7.9, 4.9, 3.2, 2.1),
+    1e-5: (15.6, 17.6, 23.0, 23.6, 22.1, 20.0, 16.0, 15.1, 12.1, 7.9, 6.2, 5.1),
+    1e-6: (18.7, 21.5, 28.4, 30.2, 30.7, 31.0, 25.2, 23.1, 17.5, 10.7, 8.4, 7.2),
+}
+#: MIL-F-8785C 3.7.2.2 / Fig. 9: severity -> (W20 [kt] at low altitude, probability of exceedance)
+SEVERITY = {"light": (15.0, 1e-2), "moderate": (30.0, 1e-3), "severe": (45.0, 1e-5)}
+DRYDEN_HIGH_ALTITUDE_SCALE = 1750.0 * FT
+
+
+@dataclass(frozen=True)
+class DrydenParameters:
+    """Turbulence intensities ``sigma_u, sigma_v, sigma_w`` [m/s] and scale lengths
+    ``L_u, L_v, L_w`` [m] of the Dryden spectra."""
+
+    sigma_u: float
+    sigma_v: float
+    sigma_w: float
+    L_u: float
+    L_v: float
+    L_w: float
+
+    def __post_init__(self):
+        for name in ("sigma_u", "sigma_v", "sigma_w"):
+            object.__setattr__(self, name, check_finite(f"turbulence {name}", getattr(self, name)))
+            if getattr(self, name) < 0.0:
+                raise InputError(f"turbulence {name} must be >= 0 m/s, got {getattr(self, name)!r}")
+        for name in ("L_u", "L_v", "L_w"):
+            object.__setattr__(self, name, check_finite(f"turbulence scale length {name}", getattr(self, name),
+                                                        positive=True))
+
+
+def mil_f_8785c_parameters(altitude: float, severity: str = "moderate", *, wind_20ft: float | None = None,
+                           probability: float | None = None) -> DrydenParameters:
+    """Dryden intensities and scale lengths of MIL-F-8785C at ``altitude`` [m] above the ground.
+
+    ``severity`` light / moderate / severe sets both the low-altitude wind at 20 ft and the
+    medium/high-altitude probability of exceedance; ``wind_20ft`` [m/s] and ``probability``
+    (one of the Fig. 7 curves, :data:`EXCEEDANCE_TABLE`) override them.
+    """
+    if severity not in SEVERITY:
+        raise InputError(f"turbulence severity {severity!r} is not one of {', '.join(SEVERITY)}")
+    w20_kt, p_default = SEVERITY[severity]
+    w20 = w20_kt * KT if wind_20ft is None else check_finite("wind_20ft", wind_20ft)
+    p = p_default if probability is None else probability
+    if p not in EXCEEDANCE_TABLE:
+        raise InputError(f"probability of exceedance {p!r} is not a curve of MIL-F-8785C Fig. 7; use one of "
+                         f"{', '.join(f'{k:g}' for k in EXCEEDANCE_TABLE)}")
+    h_ft = check_finite("turbulence altitude", altitude) / FT
+    if h_ft <= 0.0:
+        raise InputError(f"turbulence altitude must be above the ground, got {altitude!r} m; the low-altitude "
+                         "model's scale length L_w = h vanishes at the ground")
+    if h_ft > EXCEEDANCE_ALTITUDES_FT[-1]:
+        raise InputError(f"turbulence altitude {h_ft:.0f} ft is above the 80,000 ft of MIL-F-8785C Fig. 7")
+
+    def low(h):
+        k = 0.177 + 0.000823 * h
+        sw = 0.1 * w20
+        return sw / k**0.4, sw, h / k**1.2 * FT, h * FT
+
+    def high(h):
+        s = float(np.interp(h, EXCEEDANCE_ALTITUDES_FT, EXCEEDANCE_TABLE[p])) * FT
+        return s, s, DRYDEN_HIGH_ALTITUDE_SCALE, DRYDEN_HIGH_ALTITUDE_SCALE
+
+    if h_ft <= 1000.0:
+        su, sw, Lu, Lw = low(h_ft)
+    elif h_ft >= 2000.0:
+        su, sw, Lu, Lw = high(h_ft)
+    else:
+        f = (h_ft - 1000.0) / 1000.0
+        a, b = low(1000.0), high(2000.0)
+        su, sw, Lu, Lw = ((1 - f) * x + f * y for x, y in zip(a, b))
+    return DrydenParameters(su, su, sw, Lu, Lu, Lw)
+
+
+def _filters(params: DrydenParameters, airspeed: float, span: float):
+    """Continuous state space (A, B, C) of the six gust outputs u, v, w, p, q, r driven by
+    four unit white noises; gains set so each velocity and p has its Dryden variance."""
+    from scipy.linalg import solve_continuous_lyapunov
+
+    V, b = airspeed, span
+    Tu, Tv, Tw = params.L_u / V, params.L_v / V, params.L_w / V
+    Tp, Tq, Tr = 4.0 * b / (math.pi * V), 4.0 * b / (math.pi * V), 3.0 * b / (math.pi * V)
+    # p: first order, variance from the integral of Phi_p
+    sigma_p = params.sigma_w * math.sqrt(0.8 * math.pi**2 * (math.pi * params.L_w / (4.0 * b)) ** (1.0 / 3.0)
+                                         / (8.0 * b * params.L_w))
+    # states: u | v1 v2 | w1 w2 | p | zq | zr  (v, w: (1 + sqrt3 T s)/(1 + T s)^2 in controllable form)
+    n = 8
+    A = np.zeros((n, n))
+    B = np.zeros((n, 4))
+    C = np.zeros((6, n))
+
+    def first(i, T, sigma, noise):
+        A[i, i] = -1.0 / T
+        B[i, noise] = sigma * math.sqrt(2.0 / T)      # variance sigma^2
+        return np.eye(n)[i]
+
+    def dryden2(i, T, sigma, noise):
+        # x1' = x2, x2' = -(x1 + 2 T x2)/T^2 + eta;  y = k (x1 + sqrt3 T x2) / T^2 ... scaled below
+        A[i, i + 1] = 1.0
+        A[i + 1, i] = -1.0 / T**2
+        A[i + 1, i + 1] = -2.0 / T
+        B[i + 1, noise] = 1.0
+        row = np.zeros(n)
+        row[i], row[i + 1] = 1.0, math.sqrt(3.0) * T
+        sub = slice(i, i + 2)
+        P = solve_continuous_lyapunov(A[sub, sub], -B[sub, noise:noise + 1] @ B[sub, noise:noise + 1].T)
+        return row * sigma / math.sqrt(row[sub] @ P @ row[sub])
+
+    C[0] = first(0, Tu, params.sigma_u, 0)
+    C[1] = dryden2(1, Tv, params.sigma_v, 1)
+    C[2] = dryden2(3, Tw, params.sigma_w, 2)
+    C[3] = first(5, Tp, sigma_p, 3)
+    # q = (s/V)/(1 + Tq s) w = (w - zq)/(V Tq), zq' = (w - zq)/Tq;  r = -(v - zr)/(V Tr)
+    A[6] += C[2] / Tq
+    A[6, 6] -= 1.0 / Tq
+    C[4] = (C[2] - np.eye(n)[6]) / (V * Tq)
+    A[7] += C[1] / Tr
+    A[7, 7] -= 1.0 / Tr
+    C[5] = -(C[1] - np.eye(n)[7]) / (V * Tr)
+    return A, B, C, sigma_p
+
+
+def _sqrt_psd(M: np.ndarray) -> np.ndarray:
+    """A square root S (S S^T = M) of a symmetric positive semi-definite matrix."""
+    w, U = np.linalg.eigh(0.5 * (M + M.T))
+    return U * np.sqrt(np.clip(w, 0.0, None))
+
+
+class DrydenTurbulence:
+    """A frozen Dryden turbulence field along the flight path (MIL-F-8785C 3.7.2-3.7.3).
+
+    ``params`` (:func:`mil_f_8785c_parameters`), the mean ``airspeed`` V [m/s] at which
+    the field is flown through, the wing ``span`` [m] (for the gust rates), the
+    ``duration`` [s] to generate, the sampling step ``dt`` [s] (default: a tenth of the
+    shortest filter time constant, at most 0.01 s) and the random ``seed``. Call it as the
+    turbulence model of :class:`~phugoid.dynamics.AircraftDynamics`:
+    ``turbulence(t, position_ned, v_air_body) -> GustSample`` (body axes, m/s and rad/s).
+    ``rates=False`` leaves out the gust rates p_g, q_g, r_g.
+    """
+
+    def __init__(self, params: DrydenParameters, airspeed: float, span: float, duration: float, *,
+                 dt: float | None = None, seed: int | None = None, rates: bool = True):
+        from scipy.linalg import expm
+        from scipy.signal import lfilter, ss2tf
+
+        V = check_finite("turbulence airspeed", airspeed, positive=True)
+        b = check_finite("wing span", span, positive=True)
+        T = check_finite("turbulence duration", duration, positive=True)
+        A, B, C, self.sigma_p = _filters(params, V, b)
+        fastest = min(params.L_u, params.L_v / math.sqrt(3.0), params.L_w / math.sqrt(3.0), 3.0 * b / math.pi) / V
+        h = min(0.01, 0.1 * fastest) if dt is None else check_finite("turbulence dt", dt, positive=True)
+        n = A.shape[0]
+        # exact discretization of x' = A x + B eta (Van Loan): x_k+1 = F x_k + e_k, cov(e) = Q
+        M = np.zeros((2 * n, 2 * n))
+        M[:n, :n], M[:n, n:], M[n:, n:] = -A * h, B @ B.T * h, A.T * h
+        E = expm(M)
+        F = E[n:, n:].T
+        Q = F @ E[:n, n:]
+        Q = 0.5 * (Q + Q.T)
+        # the filters form four independent blocks (u | v, r | w, q | p); each block's output is
+        # white noise through a discrete transfer function of order <= 3 (lfilter), started
+        # ten of its slowest time constants before t = 0 so that the series is stationary
+        burn = int(math.ceil(10.0 * max(params.L_u, params.L_v, params.L_w) / V / h))
+        steps = int(math.ceil(T / h)) + 2
+        rng = np.random.default_rng(seed)
+        y = np.zeros((burn + steps, C.shape[0]))
+        for states in ((0,), (1, 2, 7), (3, 4, 6), (5,)):
+            idx = np.array(states)
+            Fb, Sb = F[np.ix_(idx, idx)], _sqrt_psd(Q[np.ix_(idx, idx)])
+            Cb = C[:, idx]
+            for j in range(len(idx)):
+                num, den = ss2tf(Fb, Sb, Cb, np.zeros((C.shape[0], len(idx))), input=j)
+                white = rng.standard_normal(burn + steps)
+                for out in np.flatnonzero(np.any(Cb != 0.0, axis=1)):
+                    # x_k+1 = F x_k + S n_k, y_k = C x_k: one step of delay in the numerator
+                    y[:, out] += lfilter(num[out], den, white)
+        y = y[burn:]
+        self.params, self.airspeed, self.span, self.dt, self.seed = params, V, b, h, seed
+        self.time = np.arange(steps) * h
+        self.velocity = y[:, :3]                                    # u_g, v_g, w_g [m/s]
+        self.rates = y[:, 3:] if rates else None                    # p_g, q_g, r_g [rad/s]
+
+    def sample(self, t) -> GustSample:
+        """Gust velocity [m/s] and rates [rad/s] (body axes) at time(s) ``t`` [s], shape t.shape + (3,)."""
+        t = np.asarray(t, dtype=float)
+        if np.any(t < 0.0) or np.any(t > self.time[-1]):
+            raise InputError(f"turbulence asked at t = {np.min(t):.6g}..{np.max(t):.6g} s, outside the generated "
+                             f"0..{self.time[-1]:.6g} s; generate it with a longer duration")
+
+        def at(series):
+            return np.stack([np.interp(t, self.time, series[:, i]) for i in range(3)], axis=-1)
+
+        return GustSample(at(self.velocity), None if self.rates is None else at(self.rates))
+
+    def __call__(self, t, position_ned, v_air_body):
+        g = self.sample(t)
+        shape = np.shape(v_air_body)
+        return GustSample(np.broadcast_to(g.velocity_body, shape),
+                          None if g.rates_body is None else np.broadcast_to(g.rates_body, shape))
+
+
+@dataclass(frozen=True)
+class DiscreteGust:
+    """MIL-F-8785C 3.7.4 "1 - cosine" discrete gust: ``amplitude`` (3,) [m/s, body axes,
+    air velocity] reached over the gust length ``length`` d_m [m] flown at ``airspeed``
+    [m/s], starting at ``start`` [s]; held at the amplitude beyond."""
+
+    amplitude: tuple
+    length: float
+    airspeed: float
+    start: float = 0.0
+
+    def __post_init__(self):
+        a = np.array(self.amplitude, dtype=float).reshape(-1)
+        if a.shape != (3,) or not np.all(np.isfinite(a)):
+            raise InputError(f"DiscreteGust.amplitude must be three finite body-axis components [m/s], got "
+                             f"{self.amplitude!r}")
+        a.setflags(write=False)
+        object.__setattr__(self, "amplitude", a)
+        object.__setattr__(self, "length", check_finite("gust length", self.length, positive=True))
+        object.__setattr__(self, "airspeed", check_finite("gust airspeed", self.airspeed, positive=True))
+        object.__setattr__(self, "start", check_finite("gust start", self.start))
+
+    def factor(self, t):
+        """Fraction of the amplitude reached at time(s) ``t`` [s]."""
+        x = np.clip((np.asarray(t, dtype=float) - self.start) * self.airspeed, 0.0, self.length)
+        return 0.5 * (1.0 - np.cos(np.pi * x / self.length))
+
+    def __call__(self, t, position_ned, v_air_body):
+        return np.broadcast_to(np.asarray(self.factor(t))[..., None] * self.amplitude, np.shape(v_air_body))
+
+
+class CombinedTurbulence:
+    """The sum of several turbulence models (e.g. a Dryden field and a discrete gust)."""
+
+    def __init__(self, *models):
+        if not models:
+            raise InputError("CombinedTurbulence needs at least one model")
+        self.models = models
+
+    def __call__(self, t, position_ned, v_air_body):
+        vel = np.zeros(np.shape(v_air_body))
+        rates = None
+        for m in self.models:
+            g = m(t, position_ned, v_air_body)
+            if isinstance(g, GustSample):
+                vel = vel + np.asarray(g.velocity_body)
+                if g.rates_body is not None:
+                    rates = np.asarray(g.rates_body) if rates is None else rates + np.asarray(g.rates_body)
+            else:
+                vel = vel + np.asarray(g)
+        return GustSample(vel, rates)
