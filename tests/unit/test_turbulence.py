@@ -14,7 +14,7 @@ from scipy.linalg import solve_continuous_lyapunov
 from scipy.signal import welch
 
 from phugoid.core.turbulence import (CombinedTurbulence, DiscreteGust, DrydenParameters, DrydenTurbulence,
-                                     _filters, mil_f_8785c_parameters)
+                                     dryden_filters, mil_f_8785c_parameters)
 from phugoid.core.wind import GustSample
 from phugoid.errors import InputError
 
@@ -66,7 +66,7 @@ def test_bad_turbulence_parameters_are_refused(kwargs, fragment):
 
 
 def stationary_variances(params, V, b):
-    A, B, C, sigma_p = _filters(params, V, b)
+    A, B, C, sigma_p = dryden_filters(params, V, b)
     P = solve_continuous_lyapunov(A, -B @ B.T)
     return np.diag(C @ P @ C.T), sigma_p
 

@@ -61,7 +61,7 @@ from ..errors import InputError, TrimError
 from .linear_model import LinearModel
 
 __all__ = ["LinearizedModel", "Coupling", "linearize", "linearize_trim", "decouple", "FULL_STATES",
-           "FULL_STATE_UNITS", "LONGITUDINAL_STATES", "LATERAL_STATES", "COUPLING_THRESHOLD"]
+           "FULL_STATE_UNITS", "LONGITUDINAL_STATES", "LATERAL_STATES", "COUPLING_THRESHOLD", "GUST_INPUTS"]
 
 FULL_STATES = ("V", "alpha", "beta", "p", "q", "r", "phi", "theta", "psi", "north", "east", "altitude")
 FULL_STATE_UNITS = ("m/s", "rad", "rad", "rad/s", "rad/s", "rad/s", "rad", "rad", "rad", "m", "m", "m")
@@ -69,6 +69,11 @@ FULL_STATE_UNITS = ("m/s", "rad", "rad", "rad/s", "rad/s", "rad/s", "rad", "rad"
 LONGITUDINAL_STATES = ("u", "alpha", "q", "theta")
 LATERAL_STATES = ("beta", "p", "r", "phi")
 _OUTPUTS = (("gamma", "rad"), ("nz", "g"), ("ny", "g"))
+#: disturbance inputs of ``linearize(..., gusts=True)``: body-axis gust velocity and rates of the air
+GUST_INPUTS = ("u_gust", "v_gust", "w_gust", "p_gust", "q_gust", "r_gust")
+GUST_INPUT_UNITS = ("m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s")
+LONGITUDINAL_GUSTS = ("u_gust", "w_gust", "q_gust")
+LATERAL_GUSTS = ("v_gust", "p_gust", "r_gust")
 _EPS = np.finfo(float).eps
 _STENCILS = {  # offsets and weights of the first derivative (times 1/h)
     "central": ((-1.0, 1.0), (-0.5, 0.5), _EPS ** (1.0 / 3.0)),
@@ -208,12 +213,15 @@ def _typical(name: str, value: float, V0: float) -> float:
 
 def linearize(dynamics, x0, u0, *, t: float = 0.0, axes: str = "stability", method: str = "central4",
               step: float | Mapping[str, float] | None = None, inputs: str = "throttle",
-              name: str = "") -> LinearizedModel:
+              gusts: bool = False, name: str = "") -> LinearizedModel:
     """The full linear model of ``dynamics`` about state ``x0`` and inputs ``u0`` (module doc).
 
     ``axes`` ``"stability"`` or ``"body"``; ``method`` ``"central4"`` or ``"central"``;
     ``step``: relative step or ``{variable: absolute step}``; ``inputs`` ``"throttle"``
     or ``"thrust"``; ``t`` [s] the time of evaluation (for time-varying wind).
+    ``gusts=True`` appends the disturbance inputs :data:`GUST_INPUTS` (body-axis gust
+    velocities [m/s] and rates [rad/s] of the air, the sense of :mod:`phugoid.core.turbulence`);
+    the states stay relative to the mean wind.
     Returns a :class:`LinearizedModel` with states :data:`FULL_STATES` (+ actuators).
     """
     if axes not in ("stability", "body"):
@@ -252,21 +260,22 @@ def linearize(dynamics, x0, u0, *, t: float = 0.0, axes: str = "stability", meth
     if unknown:
         raise InputError(f"step: unknown variable(s) {unknown}; states {list(z_names)}, inputs {list(dyn.input_names)}")
     V0 = float(z0[0])
-    var_names = z_names + tuple(dyn.input_names)
-    base = np.concatenate([z0, u0])
+    n_g = len(GUST_INPUTS) if gusts else 0
+    var_names = z_names + tuple(dyn.input_names) + (GUST_INPUTS if gusts else ())
+    base = np.concatenate([z0, u0, np.zeros(n_g)])
     h = np.array([float(steps_abs.get(n, rel * _typical(n, v, V0))) for n, v in zip(var_names, base)])
     # limits: inputs, and actuator states (their input's limits)
-    lo = np.full(nz + nu, -np.inf)
-    hi = np.full(nz + nu, np.inf)
+    lo = np.full(nz + nu + n_g, -np.inf)
+    hi = np.full(nz + nu + n_g, np.inf)
     lim_lo, lim_hi = _input_limits(dyn)
-    lo[nz:], hi[nz:] = lim_lo, lim_hi
+    lo[nz:nz + nu], hi[nz:nz + nu] = lim_lo, lim_hi
     for k, n in enumerate(act_names):
         i = dyn.input_names.index(n[:-len("_actuator")])
         lo[12 + k], hi[12 + k] = lim_lo[i], lim_hi[i]
     f_off, f_w = _ONE_SIDED[method]
     reach = max(abs(o) for o in offsets)
     columns, warnings = [], []
-    for j in range(nz + nu):
+    for j in range(nz + nu + n_g):
         if base[j] + reach * h[j] > hi[j]:
             offs, wts = tuple(-o for o in f_off), tuple(-w for w in f_w)
             warnings.append(f"{var_names[j]} = {base[j]:.6g} is at (or within a step of) its upper limit "
@@ -285,12 +294,21 @@ def linearize(dynamics, x0, u0, *, t: float = 0.0, axes: str = "stability", meth
             p[j] += o * h[j]
             points.append(p)
     P = np.array(points)
-    Zp, Up = P[:, :nz], P[:, nz:]
+    Zp, Up, Gp = P[:, :nz], P[:, nz:nz + nu], P[:, nz + nu:]
     X, C_bn = coords.to_state(Zp)
-    Xdot = dyn.derivatives(t, X, Up)
+    if gusts:
+        import copy
+
+        from ..core.wind import GustSample
+
+        gusty = copy.copy(dyn)
+        gusty.turbulence = lambda t_, pos, v_air: GustSample(Gp[:, :3], Gp[:, 3:])
+        Xdot = gusty.derivatives(t, X, Up)
+    else:
+        Xdot = dyn.derivatives(t, X, Up)
     F, Y = coords.rates(Zp, X, C_bn, Xdot)
     G = np.concatenate([F, Y], axis=-1)
-    jac = np.empty((G.shape[1], nz + nu))
+    jac = np.empty((G.shape[1], nz + nu + n_g))
     k = 0
     for j, (offs, wts) in enumerate(columns):
         n = len(offs)
@@ -299,6 +317,9 @@ def linearize(dynamics, x0, u0, *, t: float = 0.0, axes: str = "stability", meth
     A, B = jac[:nz, :nz], jac[:nz, nz:]
     Cy, Dy = jac[nz:, :nz], jac[nz:, nz:]
     in_names, in_units = list(dyn.input_names), list(dyn.input_units)
+    if gusts:
+        in_names += list(GUST_INPUTS)
+        in_units += list(GUST_INPUT_UNITS)
     per_throttle = _thrust_per_throttle(dyn, x0, u0, t)
     if inputs == "thrust":
         if per_throttle is None:
@@ -315,8 +336,10 @@ def linearize(dynamics, x0, u0, *, t: float = 0.0, axes: str = "stability", meth
                 in_names[i] = "thrust" + n[len("throttle"):]
                 in_units[i] = "N"
     C = np.vstack([np.eye(nz), Cy])
-    D = np.vstack([np.zeros((nz, nu)), Dy])
+    D = np.vstack([np.zeros((nz, nu + n_g)), Dy])
     op = dict(zip(z_names, (float(v) for v in z0))) | dict(zip(dyn.input_names, (float(v) for v in u0)))
+    h = h[:nz + nu]
+    var_names = var_names[:nz + nu]
     return LinearizedModel(
         A, B, C, D, state_names=z_names, input_names=in_names, output_names=z_names + tuple(n for n, _ in _OUTPUTS),
         state_units=z_units, input_units=in_units, output_units=z_units + tuple(u for _, u in _OUTPUTS),
@@ -404,10 +427,11 @@ def decouple(full: LinearModel, *, psi: bool = False, threshold: float = COUPLIN
     """``(longitudinal, lateral, coupling)`` of a full model from :func:`linearize`.
 
     Longitudinal: states (u, alpha, q, theta) (+ elevator and throttle actuators), inputs
-    elevator and throttle(s) or thrust(s), outputs the states, gamma and nz. Lateral:
-    (beta, p, r, phi) (+ psi when ``psi``, + aileron and rudder actuators), inputs aileron
-    and rudder, outputs the states and ny. The models are truncations (cross terms
-    dropped); :class:`Coupling` measures what is dropped.
+    elevator and throttle(s) or thrust(s) (+ u, w, q gusts), outputs the states, gamma and
+    nz. Lateral: (beta, p, r, phi) (+ psi when ``psi``, + aileron and rudder actuators),
+    inputs aileron and rudder (+ v, p, r gusts), outputs the states and ny. The models are
+    truncations (cross terms dropped); :class:`Coupling` measures what is dropped (for the
+    control inputs).
     """
     names = full.state_names
     missing = [n for n in ("V", "alpha", "q", "theta", "beta", "p", "r", "phi") if n not in names]
@@ -417,11 +441,13 @@ def decouple(full: LinearModel, *, psi: bool = False, threshold: float = COUPLIN
     act = {n[:-len("_actuator")]: n for n in names if n.endswith("_actuator")}
     lon_in = [n for n in full.input_names if n == "elevator" or n.startswith(("throttle", "thrust"))]
     lat_in = [n for n in full.input_names if n in ("aileron", "rudder")]
+    lon_gusts = [n for n in full.input_names if n in LONGITUDINAL_GUSTS]
+    lat_gusts = [n for n in full.input_names if n in LATERAL_GUSTS]
     lon_x = ["V", "alpha", "q", "theta"] + [act[n] for n in ("elevator",) if n in act] + \
         [act[n] for n in act if n.startswith("throttle")]
     lat_x = ["beta", "p", "r", "phi"] + (["psi"] if psi else []) + [act[n] for n in ("aileron", "rudder") if n in act]
-    lon = _block(full, lon_x, lon_in, ["gamma", "nz"], {"V": "u"}, "longitudinal")
-    lat = _block(full, lat_x, lat_in, ["ny"], {}, "lateral")
+    lon = _block(full, lon_x, lon_in + lon_gusts, ["gamma", "nz"], {"V": "u"}, "longitudinal")
+    lat = _block(full, lat_x, lat_in + lat_gusts, ["ny"], {}, "lateral")
     coupling = _coupling(full, lon_x, lat_x, lon_in, lat_in, V0, threshold)
     return lon, lat, coupling
 

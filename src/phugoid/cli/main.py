@@ -20,6 +20,7 @@ COMMANDS = (
     "cmd_tf",
     "cmd_response",
     "cmd_simulate",
+    "cmd_gust",
     "cmd_handling",
     "cmd_performance",
     "cmd_estimate",

@@ -130,9 +130,11 @@ def mil_f_8785c_parameters(altitude: float, severity: str = "moderate", *, wind_
     return DrydenParameters(su, su, sw, Lu, Lu, Lw)
 
 
-def _filters(params: DrydenParameters, airspeed: float, span: float):
-    """Continuous state space (A, B, C) of the six gust outputs u, v, w, p, q, r driven by
-    four unit white noises; gains set so each velocity and p has its Dryden variance."""
+def dryden_filters(params: DrydenParameters, airspeed: float, span: float):
+    """The Dryden shaping filters at ``airspeed`` [m/s] for wing ``span`` [m]: continuous
+    state space ``x' = A x + B eta``, ``gust = C x`` with ``gust = (u, v, w [m/s], p, q, r
+    [rad/s])`` driven by four unit-intensity white noises eta, gains set so that each
+    velocity and p has its Dryden variance. Returns ``(A, B, C, sigma_p)``."""
     from scipy.linalg import solve_continuous_lyapunov
 
     V, b = airspeed, span
@@ -204,7 +206,7 @@ class DrydenTurbulence:
         V = check_finite("turbulence airspeed", airspeed, positive=True)
         b = check_finite("wing span", span, positive=True)
         T = check_finite("turbulence duration", duration, positive=True)
-        A, B, C, self.sigma_p = _filters(params, V, b)
+        A, B, C, self.sigma_p = dryden_filters(params, V, b)
         fastest = min(params.L_u, params.L_v / math.sqrt(3.0), params.L_w / math.sqrt(3.0), 3.0 * b / math.pi) / V
         h = min(0.01, 0.1 * fastest) if dt is None else check_finite("turbulence dt", dt, positive=True)
         n = A.shape[0]

@@ -1,0 +1,106 @@
+"""Root-mean-square response to continuous turbulence by covariance analysis.
+
+The decoupled small-perturbation models of the nonlinear dynamics, with the gust inputs of
+:func:`phugoid.analysis.linearize.linearize` (``gusts=True``), are driven by the Dryden
+shaping filters of MIL-F-8785C (:func:`phugoid.core.turbulence.dryden_filters`). The
+stationary covariance P of the augmented system ``[x; x_g]' = [[A, B_g C_g], [0, A_g]]
+[x; x_g] + [0; B_g'] eta`` solves the Lyapunov equation ``A_a P + P A_a^T + B_a B_a^T = 0``;
+the RMS of every output ``y = C x + D_g C_g x_g`` is ``sqrt(diag(C_a P C_a^T))``. This is
+the exact stationary answer of the linear model (no simulation); it exists only when every
+mode is stable. Longitudinal outputs take the u, w, q gusts, lateral ones the v, p, r gusts.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..core.turbulence import DrydenParameters, dryden_filters, mil_f_8785c_parameters
+from ..errors import InputError
+from .linearize import LATERAL_GUSTS, LONGITUDINAL_GUSTS, decouple, linearize
+
+_GUST_ROWS = {"u_gust": 0, "v_gust": 1, "w_gust": 2, "p_gust": 3, "q_gust": 4, "r_gust": 5}
+
+
+@dataclass(frozen=True)
+class GustResponse:
+    """RMS responses ``rms`` (output name -> value) with ``units``, for the turbulence
+    ``params`` flown through at ``airspeed`` [m/s]; ``notes`` state the assumptions."""
+
+    aircraft: str
+    condition: str
+    params: DrydenParameters
+    airspeed: float
+    rms: dict
+    units: dict
+    notes: tuple = field(default_factory=tuple)
+
+    def to_dict(self) -> dict:
+        p = self.params
+        return {"aircraft": self.aircraft, "condition": self.condition, "airspeed_m_s": self.airspeed,
+                "turbulence": {"sigma_u_m_s": p.sigma_u, "sigma_v_m_s": p.sigma_v, "sigma_w_m_s": p.sigma_w,
+                               "L_u_m": p.L_u, "L_v_m": p.L_v, "L_w_m": p.L_w},
+                "rms": {f"{k}_{self.units[k].replace('/', '_')}" if self.units[k] not in ("1", "g") else
+                        (f"{k}_g" if self.units[k] == "g" else k): v for k, v in self.rms.items()},
+                "notes": list(self.notes)}
+
+
+def covariance_rms(model, gust_inputs, params: DrydenParameters, airspeed: float, span: float) -> dict:
+    """RMS [output units] of every output of the linear ``model`` whose inputs named in
+    ``gust_inputs`` are driven by Dryden turbulence ``params`` at ``airspeed`` [m/s]."""
+    from scipy.linalg import solve_continuous_lyapunov
+
+    eig = np.linalg.eigvals(model.A)
+    if np.any(eig.real >= 0.0):
+        worst = eig[np.argmax(eig.real)]
+        raise InputError(f"{model.name or 'model'}: a mode is not stable (eigenvalue {worst:.4g} 1/s), so the "
+                         "response to continuous turbulence has no stationary RMS")
+    Ag, Bg, Cg, _ = dryden_filters(params, airspeed, span)
+    cols = [model.input_index(n) for n in gust_inputs]
+    rows = [_GUST_ROWS[n] for n in gust_inputs]
+    G = model.B[:, cols] @ Cg[rows]                 # x' += B_g gust, gust = C_g x_g
+    n, m = model.A.shape[0], Ag.shape[0]
+    A = np.block([[model.A, G], [np.zeros((m, n)), Ag]])
+    B = np.vstack([np.zeros((n, Bg.shape[1])), Bg])
+    P = solve_continuous_lyapunov(A, -B @ B.T)
+    C = np.hstack([model.C, model.D[:, cols] @ Cg[rows]])
+    var = np.clip(np.diag(C @ P @ C.T), 0.0, None)
+    return {name: float(math.sqrt(v)) for name, v in zip(model.output_names, var)}
+
+
+def gust_response(aircraft, condition: str | None = None, *, severity: str = "moderate",
+                  params: DrydenParameters | None = None, height: float | None = None) -> GustResponse:
+    """RMS responses of ``aircraft`` at one reference condition to MIL-F-8785C Dryden turbulence.
+
+    ``severity`` light / moderate / severe at ``height`` [m] above the ground (default: the
+    condition's altitude), or explicit ``params``. Returns a :class:`GustResponse`.
+    """
+    from ..dynamics import AircraftDynamics
+
+    cond = aircraft.condition(condition)
+    h = cond.flight.altitude if height is None else height
+    if params is None and height is None and h <= 0.0:
+        raise InputError(f"condition {cond.name!r} is at {h:.0f} m: the turbulence model needs a height above the "
+                         "ground; give height (e.g. 150 m; on the command line --height 500ft)")
+    notes = []
+    if params is None:
+        params = mil_f_8785c_parameters(h, severity)
+        notes.append(f"MIL-F-8785C {severity} turbulence at {h:.0f} m above the ground"
+                     + (" (the condition's altitude)" if height is None else ""))
+    dyn = AircraftDynamics.from_aircraft(aircraft, condition=cond.name)
+    x0, u0 = dyn.reference_state()
+    full = linearize(dyn, x0, u0, gusts=True)
+    lon, lat, coupling = decouple(full)
+    if coupling.warning:
+        notes.append(coupling.warning)
+    V, b = cond.flight.airspeed, aircraft.geometry.span
+    rms, units = {}, {}
+    for model, gusts in ((lon, LONGITUDINAL_GUSTS), (lat, LATERAL_GUSTS)):
+        values = covariance_rms(model, gusts, params, V, b)
+        rms.update(values)
+        units.update({n: u for n, u in zip(model.output_names, model.output_units)})
+    notes.append("linear small-perturbation response (covariance analysis), decoupled axes, body-axis gusts, "
+                 "controls fixed")
+    return GustResponse(aircraft.id or aircraft.name, cond.name, params, V, rms, units, tuple(notes))
