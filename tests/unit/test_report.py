@@ -381,3 +381,17 @@ def test_response_and_bode_plots_check_their_inputs():
         plot_bode([lin])
     with pytest.raises(InputError, match="AircraftModes, a ModeSet"):
         plot_s_plane("short_period")
+
+
+def test_turbulence_table_shows_the_covariance_result(cessna):
+    """The 'Response to turbulence' rows are phugoid.analysis.gust_response's RMS values
+    (moderate column), in degrees for angles."""
+    from phugoid.analysis.gust_response import gust_response
+    from phugoid.io.aircraft_file import load_aircraft
+
+    _, page = cessna
+    ref = gust_response(load_aircraft("cessna-182"), severity="moderate")
+    (nz,) = [r for r in page.rows("turbulence") if r and r[0] == "nz"]
+    (alpha,) = [r for r in page.rows("turbulence") if r and r[0] == "alpha"]
+    assert value(nz[3]) == pytest.approx(ref.rms["nz"], rel=1e-3)
+    assert value(alpha[3]) == pytest.approx(math.degrees(ref.rms["alpha"]), rel=1e-3) and alpha[1] == "deg"

@@ -23,6 +23,7 @@ import numpy as np
 
 from ..constants import G0
 from ..model import Aircraft
+from ..units import FT
 from .figures import Figures
 
 DEG = math.pi / 180.0
@@ -661,6 +662,43 @@ def handling_qualities(ctx: Context) -> Part:
     return Part("".join(out), problems)
 
 
+def turbulence(ctx: Context) -> Part:
+    """RMS responses to MIL-F-8785C Dryden turbulence of three severities (covariance analysis)."""
+    from ..analysis.gust_response import gust_response
+
+    problems: list[str] = []
+    severities = ("light", "moderate", "severe")
+    results = {}
+    # a condition at 0 m has no height above the ground; the report takes 1000 ft, the top of
+    # MIL-F-8785C's low-altitude model, and says so
+    height = 1000 * FT if ctx.cond.flight.altitude <= 0.0 else None
+    for sev in severities:
+        try:
+            results[sev] = gust_response(ctx.aircraft, ctx.cond.name, severity=sev, height=height)
+        except Exception as exc:  # e.g. a sea-level condition (no height) or an unstable mode
+            reason = f"{type(exc).__name__}: {exc}"
+            if not results and sev == severities[0]:
+                problems.append(f"response to turbulence: {reason}")
+                return Part(unavailable("response to turbulence", reason), problems)
+            problems.append(f"{sev} turbulence: {reason}")
+    first = next(iter(results.values()))
+    where = ("1000 ft above the ground (the condition is at 0 m; the top of the low-altitude model)"
+             if height is not None else "the condition's altitude taken as height above the ground")
+    out = [para(f"At {where}. Controls fixed, small perturbations, decoupled axes; the gusts along the body axes. "
+                "Turbulence intensities σ [m/s] and scale lengths L [m]: " + "; ".join(
+                    f"{sev} σu, σv, σw {num(r.params.sigma_u, 3)}, {num(r.params.sigma_v, 3)}, "
+                    f"{num(r.params.sigma_w, 3)}, L {num(r.params.L_u, 4)}, {num(r.params.L_w, 4)}"
+                    for sev, r in results.items()) + ".")]
+    rows = []
+    for name, unit in first.units.items():
+        scale, shown = (57.29577951308232, unit.replace("rad", "deg")) if unit.startswith("rad") else (1.0, unit)
+        rows.append((name, shown, *(num(results[s].rms[name] * scale) if s in results else "–" for s in severities)))
+    out.append(table(("output", "unit", *(f"RMS, {s}" for s in severities)), rows,
+                     caption="Root-mean-square response to continuous turbulence (MIL-F-8785C Dryden spectra)"))
+    out.append(bullets(list(first.notes), "notes"))
+    return Part("".join(out), problems)
+
+
 def performance(ctx: Context) -> Part:
     """Point performance from the drag polar, and the power curves."""
     from ..analysis.performance import aircraft_performance
@@ -695,5 +733,6 @@ SECTIONS: tuple[tuple[str, str, Callable[[Context], Part]], ...] = (
     ("transfer-functions", "Transfer functions", transfer_functions),
     ("static-stability", "Static stability", static_stability),
     ("handling-qualities", "Handling qualities", handling_qualities),
+    ("turbulence", "Response to turbulence", turbulence),
     ("performance", "Performance", performance),
 )
