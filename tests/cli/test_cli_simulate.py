@@ -120,6 +120,7 @@ def test_turbulence_is_seeded_and_gusts_follow_the_spec(capsys):
     (("--gust", "x:3m/s:30m"), "AXIS u, v or w"),
     (("--gust", "w:3:30m"), "has no unit"),
     (("--wind-20ft", "20kt"), "only applies with --turbulence"),
+    (("--turbulence-height", "500ft"), "only applies with --turbulence"),
 ])
 def test_disturbance_errors(capsys, argv, fragment):
     code, out, err = run(capsys, "cessna-182", "--duration", "1", *argv)
@@ -130,3 +131,12 @@ def test_unknown_turbulence_severity_is_an_argparse_error(capsys):
     with pytest.raises(SystemExit):
         main(["simulate", "cessna-182", "--turbulence", "extreme"])
     assert "invalid choice" in capsys.readouterr().err
+
+
+def test_sea_level_condition_needs_a_turbulence_height(capsys):
+    code, _, err = run(capsys, "navion", "--duration", "1", "--turbulence", "light")
+    assert code != 0 and "--turbulence-height" in err
+    code, out, err = run(capsys, "navion", "--duration", "1", "--turbulence", "light", "--turbulence-height",
+                         "500ft", "--json")
+    assert code == 0, err
+    assert json.loads(out)["turbulence"] == "light"

@@ -56,6 +56,7 @@ def test_transition_layer_interpolates_linearly():
     (dict(altitude=100.0, severity="strong"), "severity"),
     (dict(altitude=100.0, probability=0.5), "Fig. 7"),
     (dict(altitude=0.0), "above the ground"),
+    (dict(altitude=2.0), "below the 10 ft"),
     (dict(altitude=30000.0), "80,000 ft"),
 ])
 def test_bad_turbulence_parameters_are_refused(kwargs, fragment):

@@ -35,6 +35,9 @@ def register(sub) -> None:
                    help="Dryden turbulence of MIL-F-8785C sec. 3.7 at the condition's altitude (taken as height "
                         "above the ground) and airspeed")
     p.add_argument("--seed", type=int, default=1, help="random seed of the turbulence (default 1: runs repeat)")
+    p.add_argument("--turbulence-height", metavar="H",
+                   help="with --turbulence: height above the ground with its unit (default: the condition's "
+                        "altitude)")
     p.add_argument("--wind-20ft", metavar="SPEED",
                    help="with --turbulence below 2000 ft: wind speed at 20 ft with its unit (default by severity: "
                         "15, 30, 45 kt)")
@@ -118,10 +121,12 @@ def run(args) -> int:
 
 def _disturbance(args, duration: float):
     """The turbulence model of --turbulence and --gust (None without them)."""
+    if not args.turbulence:
+        for given, option in ((args.wind_20ft, "--wind-20ft"), (args.turbulence_height, "--turbulence-height")):
+            if given:
+                from ..errors import InputError
+                raise InputError(f"{option} only applies with --turbulence")
     if not args.turbulence and not args.gust:
-        if args.wind_20ft:
-            from ..errors import InputError
-            raise InputError("--wind-20ft only applies with --turbulence")
         return None
     from ..core.turbulence import CombinedTurbulence, DiscreteGust, DrydenTurbulence, mil_f_8785c_parameters
     from ..io.aircraft_file import load_aircraft
@@ -132,7 +137,13 @@ def _disturbance(args, duration: float):
     models = []
     if args.turbulence:
         w20 = quantity_arg(args.wind_20ft, "speed", "--wind-20ft") if args.wind_20ft else None
-        params = mil_f_8785c_parameters(flight.altitude, args.turbulence, wind_20ft=w20)
+        height = (quantity_arg(args.turbulence_height, "length", "--turbulence-height") if args.turbulence_height
+                  else flight.altitude)
+        if height <= 0.0:
+            from ..errors import InputError
+            raise InputError(f"--turbulence: the condition is at {flight.altitude:.0f} m; give the height above the "
+                             "ground, e.g. --turbulence-height 500ft")
+        params = mil_f_8785c_parameters(height, args.turbulence, wind_20ft=w20)
         models.append(DrydenTurbulence(params, flight.airspeed, aircraft.geometry.span, duration + 1.0,
                                        seed=args.seed))
     for spec in args.gust:

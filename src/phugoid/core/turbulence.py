@@ -107,6 +107,9 @@ def mil_f_8785c_parameters(altitude: float, severity: str = "moderate", *, wind_
     if h_ft <= 0.0:
         raise InputError(f"turbulence altitude must be above the ground, got {altitude!r} m; the low-altitude "
                          "model's scale length L_w = h vanishes at the ground")
+    if h_ft < 10.0:
+        raise InputError(f"turbulence height {h_ft:.3g} ft is below the 10 ft where MIL-F-8785C's low-altitude "
+                         "scale lengths and intensities (Figs. 10, 11) begin; give at least 10 ft (3.05 m)")
     if h_ft > EXCEEDANCE_ALTITUDES_FT[-1]:
         raise InputError(f"turbulence altitude {h_ft:.0f} ft is above the 80,000 ft of MIL-F-8785C Fig. 7")
 
