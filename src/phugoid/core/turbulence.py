@@ -41,7 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError, check_finite
-from .wind import GustSample
+from .wind import GustSample, frozen_vector3
 
 FT = 0.3048
 KT = 1852.0 / 3600.0
@@ -274,12 +274,8 @@ class DiscreteGust:
     start: float = 0.0
 
     def __post_init__(self):
-        a = np.array(self.amplitude, dtype=float).reshape(-1)
-        if a.shape != (3,) or not np.all(np.isfinite(a)):
-            raise InputError(f"DiscreteGust.amplitude must be three finite body-axis components [m/s], got "
-                             f"{self.amplitude!r}")
-        a.setflags(write=False)
-        object.__setattr__(self, "amplitude", a)
+        object.__setattr__(self, "amplitude", frozen_vector3("DiscreteGust.amplitude", self.amplitude,
+                                                            "body-axis components [m/s]"))
         object.__setattr__(self, "length", check_finite("gust length", self.length, positive=True))
         object.__setattr__(self, "airspeed", check_finite("gust airspeed", self.airspeed, positive=True))
         object.__setattr__(self, "start", check_finite("gust start", self.start))

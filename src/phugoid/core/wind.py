@@ -109,6 +109,16 @@ def wind_rate(wind, t, position_ned, velocity_ned) -> np.ndarray:
     return (np.asarray(wind(t + h, p + v * h)) - np.asarray(wind(t - h, p - v * h))) / (2.0 * h)
 
 
+def frozen_vector3(field: str, value, what: str) -> np.ndarray:
+    """``value`` as a read-only float array (3,); an :class:`InputError` naming ``field``
+    (three finite ``what``) otherwise."""
+    v = np.array(value, dtype=float).reshape(-1)
+    if v.shape != (3,) or not np.all(np.isfinite(v)):
+        raise InputError(f"{field} must be three finite {what}, got {value!r}")
+    v.setflags(write=False)
+    return v
+
+
 def _position(position_ned) -> np.ndarray:
     p = np.asarray(position_ned, dtype=float)
     if p.ndim < 1 or p.shape[-1] != 3:
@@ -123,12 +133,8 @@ class ConstantWind:
     velocity_ned: tuple = (0.0, 0.0, 0.0)
 
     def __post_init__(self):
-        v = np.array(self.velocity_ned, dtype=float).reshape(-1)
-        if v.shape != (3,) or not np.all(np.isfinite(v)):
-            raise InputError(f"ConstantWind.velocity_ned must be three finite NED components [m/s], "
-                             f"got {self.velocity_ned!r}")
-        v.setflags(write=False)
-        object.__setattr__(self, "velocity_ned", v)
+        object.__setattr__(self, "velocity_ned",
+                           frozen_vector3("ConstantWind.velocity_ned", self.velocity_ned, "NED components [m/s]"))
 
     @classmethod
     def from_speed_direction(cls, speed: float, from_direction: float, down: float = 0.0) -> "ConstantWind":
