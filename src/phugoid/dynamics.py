@@ -232,6 +232,19 @@ class AircraftDynamics:
                 CTx1=thrust / (flight.dynamic_pressure * aircraft.geometry.area))
         return dyn
 
+    def with_engines_out(self, *indices: int) -> "AircraftDynamics":
+        """A copy whose engines ``indices`` (0-based) give no thrust (the propulsion model must
+        offer ``with_engines_out``, as :class:`phugoid.propulsion.simple.Propulsion` does)."""
+        prop = self.propulsion
+        if not hasattr(prop, "with_engines_out"):
+            raise InputError(f"the propulsion model {prop!r} has no with_engines_out(); build the dynamics with "
+                             "phugoid.propulsion.simple.Propulsion engines")
+        if not indices:
+            raise InputError("with_engines_out needs at least one engine index (0-based)")
+        new = copy.copy(self)
+        new.propulsion = prop.with_engines_out(*(int(i) for i in indices))
+        return new
+
     def with_parameters(self, **overrides) -> "AircraftDynamics":
         """A copy with parameters replaced by per-trajectory arrays of shape (N,).
 

@@ -312,6 +312,11 @@ def test_boeing_747_engines_out_per_engine_throttles(aircraft):
     out = AircraftDynamics.from_aircraft(ac, propulsion=prop.with_engines_out(0, 1), throttle_inputs="per_engine",
                                          attitude="euler")
     xd = out.derivatives(0.0, x0, u0)
+    # the dynamics' own copy with the same engines out is the same model; the original keeps them
+    np.testing.assert_array_equal(dyn.with_engines_out(0, 1).derivatives(0.0, x0, u0), xd)
+    assert np.max(np.abs(dyn.derivatives(0.0, x0, u0)[:6])) < 1e-9
+    with pytest.raises(InputError, match="at least one engine"):
+        dyn.with_engines_out()
     T = prop.engines[0].max_thrust * 0.5
     N = -T * (y[2] + y[3])  # right engines only: nose-left yawing moment
     J = ac.mass.inertia

@@ -935,22 +935,19 @@ def trim_engine_out(dynamics, *, engines_out: Sequence[int], sideslip: float | N
     (default, bank solved), at a given ``sideslip`` [rad] (bank solved) or at a given
     ``bank`` [rad] (sideslip solved; e.g. 5 deg towards the live engines, 14 CFR 25.149).
     ``throttle`` [-]: fixed throttle of the live engines, the flight-path angle is then
-    solved (a drift-down); by default the throttle is solved for level flight. The
-    dynamics' propulsion must offer ``with_engines_out`` (:class:`phugoid.propulsion.simple.Propulsion`);
-    the result's ``dynamics`` is the engine-out model. Other keywords as :func:`trim`.
+    solved (a drift-down); by default the throttle is solved for level flight. The engine-out
+    model is ``dynamics.with_engines_out(*engines_out)``
+    (:meth:`phugoid.dynamics.AircraftDynamics.with_engines_out`); it is the result's
+    ``dynamics``. Other keywords as :func:`trim`.
     """
-    prop = dynamics.propulsion
-    if not hasattr(prop, "with_engines_out"):
-        raise InputError(f"the propulsion model {prop!r} has no with_engines_out(); build the dynamics with "
-                         "phugoid.propulsion.simple.Propulsion engines")
     indices = tuple(int(i) for i in engines_out)
     if not indices:
         raise InputError("engines_out must name at least one engine index (0-based)")
-    if len(indices) >= prop.n_engines:
-        raise InputError(f"engines_out {list(indices)} fails every engine of {prop!r}: that is a glide; "
-                         "use trim(..., fixed={'throttle': 0}, free=[..., 'gamma'])")
-    dyn = copy.copy(dynamics)
-    dyn.propulsion = prop.with_engines_out(*indices)
+    n_engines = getattr(dynamics.propulsion, "n_engines", None)
+    if n_engines is not None and len(set(indices)) >= n_engines:
+        raise InputError(f"engines_out {list(indices)} fails every engine of {dynamics.propulsion!r}: that is a "
+                         "glide; use trim(..., fixed={'throttle': 0}, free=[..., 'gamma'])")
+    dyn = dynamics.with_engines_out(*indices)
     fixed = dict(kwargs.pop("fixed", {}) or {})
     if sideslip is not None and bank is not None:
         raise InputError("give sideslip or bank for the engine-out trim, not both")
