@@ -40,6 +40,8 @@ ROSKAM_CONVENTIONS = {
                            "[-Ixz, -Iyz, Izz]], Ixz = integral of x z dm",
 }
 
+ENGINES_747 = (-0.75, -0.4, 0.4, 0.75)  # fractions of the semi-span, left to right (seed 004)
+
 SPECS = {
     "cessna182_roskamA_cruise": dict(id="cessna-182", condition="cruise", altitude="5000 ft", hq_class="I",
                                      category="B",
@@ -50,16 +52,19 @@ SPECS = {
                                   hq_class="III", category="B",
                                   description="40,000 ft, M 0.80, level flight"),
     "b747_roskamJ_FC1_approach": dict(id="b747-200-fc1", condition="fc1-approach", altitude="0 ft",
-                                      hq_class="III", category="C",
+                                      hq_class="III", category="C", engines_semi_span=ENGINES_747,
                                       description="power approach, sea level, M 0.198"),
     "b747_roskamJ_FC2_20kft_M065": dict(id="b747-200-fc2", condition="fc2-cruise-20kft", altitude="20000 ft",
                                         hq_class="III", category="B", components="b747-200",
+                                        engines_semi_span=ENGINES_747,
                                         description="cruise, 20,000 ft, M 0.65"),
     "b747_roskamJ_FC3_40kft_M090": dict(id="b747-200-fc3", condition="fc3-cruise-40kft", altitude="40000 ft",
                                         hq_class="III", category="B", components="b747-200",
+                                        engines_semi_span=ENGINES_747,
                                         description="cruise, 40,000 ft, M 0.90"),
     # components: the file of scripts/aircraft_components/ (default: the id); the 747's two clean
-    # conditions share one airplane, FC1 (flaps and gear down, not modelled by the estimator) has none
+    # conditions share one airplane, FC1 (flaps and gear down, not modelled by the estimator) has none;
+    # engines_semi_span: engine y positions as fractions of b/2 ([propulsion] table)
     "learjet24_roskam_cruise": dict(id="learjet-24", condition="cruise-40kft", altitude="40000 ft", hq_class="II",
                                     category="B", description="cruise, 40,000 ft, M 0.70, maximum weight"),
 }
@@ -160,6 +165,14 @@ def write(entry: dict) -> tuple[str, str]:
               f"category = {q(spec['category'])}  # MIL-F-8785C 1.4: B cruise, C approach and landing",
               *cond_extra, "",
               "[condition.derivatives]", *derivs, ""]
+    if spec.get("engines_semi_span"):
+        half = inp["b"] / 2.0
+        lines += ["[propulsion]  # engine positions [x, y, z], body axes from the CG; numbered left to right",
+                  f"# y at {', '.join(f'{f:+g}' for f in spec['engines_semi_span'])} of the semi-span "
+                  "(Napolitano's 747 two-engines-out example, seed 004: y_T = (0.75 + 0.4) b/2); x and z not given "
+                  "there: on the CG's horizontal plane",
+                  "engines = [", *[f'  ["0 ft", "{f * half:.4g} ft", "0 ft"],' for f in spec["engines_semi_span"]],
+                  "]", ""]
     components = ROOT / "scripts" / "aircraft_components" / f"{spec.get('components', spec['id'])}.toml"
     if components.exists():
         lines += ["", components.read_text(encoding="utf-8")]

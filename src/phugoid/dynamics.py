@@ -205,7 +205,8 @@ class AircraftDynamics:
         """Dynamics of ``aircraft`` around ``condition`` (name, object or the first one).
 
         Defaults: :meth:`DerivativeAero.from_aircraft` and :meth:`Propulsion.from_aircraft`
-        (one engine, reference thrust at ``trim_throttle``), both balanced
+        (the aircraft's ``engine_positions``, or one engine; reference thrust at
+        ``trim_throttle``), both balanced
         (``balance="equilibrium"``) so that :meth:`reference_state` is an exact
         equilibrium; pass ``aero`` / ``propulsion`` to use other models (e.g. four
         engines for an engine-out case).
@@ -217,7 +218,8 @@ class AircraftDynamics:
         if aero is None:
             aero = DerivativeAero.from_aircraft(aircraft, cond, balance=balance, g=g1)
         if propulsion is None:
-            propulsion = Propulsion.from_aircraft(aircraft, cond, trim_throttle=trim_throttle, g=g1, balance=balance)
+            propulsion = Propulsion.from_aircraft(aircraft, cond, trim_throttle=trim_throttle, g=g1, balance=balance,
+                                                  positions=aircraft.engine_positions or None)
         ref = ReferenceFlight(flight.airspeed, cond.alpha_body, flight.flight_path_angle, flight.altitude,
                               propulsion.trim_throttle)
         ratio = flight.density / float(atmosphere(flight.altitude).density)

@@ -111,3 +111,28 @@ def test_control_limit_in_a_steep_turn_is_explained(capsys):
     exceeds the aileron's power at 131 kt."""
     code, out, _ = run(capsys, "trim", "b747-200-fc1", "--load-factor", "1.5")
     assert code == 1 and "aileron at its -20 deg limit" in out and "p_dot" in out
+
+
+def test_engine_out_trim_of_the_built_in_747_reproduces_napolitanos_example(capsys):
+    # seed 004 (Napolitano, 747 two engines out, Roskam Airplane J FC3): left engines 1 and 2 failed,
+    # sideslip 1.76 deg, live engines at the reference thrust; the slide's one-pass balance gives
+    # aileron 12.10 deg and rudder 0.35 deg (tests/reference/test_trim_published.py solves the same
+    # case with the positions given in code: 12.07 and -0.357 deg)
+    code, out, err = run(capsys, "trim", "b747-200-fc3", "--engine-out", "1,2", "--sideslip", "1.76deg",
+                         "--throttle", "0.5", "--json")
+    assert code == 0, err
+    d = json.loads(out)
+    assert math.degrees(d["controls"]["aileron_rad"]) == pytest.approx(12.10, abs=0.1)
+    assert math.degrees(d["controls"]["rudder_rad"]) == pytest.approx(-0.35, abs=0.03)
+    assert math.degrees(d["beta_rad"]) == pytest.approx(1.76) and d["controls"]["throttle"] == 0.5
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (("cessna-182", "--engine-out", "1"), "no engine position"),
+    (("b747-200-fc3", "--engine-out", "5"), "1..4"),
+    (("b747-200-fc3", "--engine-out", "1", "--pull-up", "2"), "straight flight"),
+    (("b747-200-fc3", "--throttle", "0.5"), "applies with --engine-out"),
+])
+def test_engine_out_errors(capsys, argv, fragment):
+    code, _, err = run(capsys, "trim", *argv)
+    assert code != 0 and fragment in err

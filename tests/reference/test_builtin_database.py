@@ -93,3 +93,14 @@ def test_local_published_sets_are_built_in_with_their_numbers():
                                         * SLUG_FT2)
     assert ac.mass.Ixz == pytest.approx((0.5 * (Ixx - Izz) * math.sin(2 * a) + Ixz * math.cos(2 * a)) * SLUG_FT2)
     assert ac.mass.Iyy == pytest.approx(inp["Iyy_B"] * SLUG_FT2)
+
+
+@pytest.mark.parametrize("aircraft_id", ["b747-200-fc1", "b747-200-fc2", "b747-200-fc3"])
+def test_747_engines_at_napolitanos_spanwise_stations(aircraft_id):
+    # seed 004 (Napolitano, 747 two engines out): engines at 0.4 and 0.75 of the semi-span,
+    # y_T = (0.75 + 0.4) b/2 = 112.7 ft for b = 196 ft; numbered 1..4 from the left
+    ac = load_aircraft(aircraft_id)
+    y = [p[1] for p in ac.engine_positions]
+    half = ac.geometry.span / 2
+    assert y == pytest.approx([-0.75 * half, -0.4 * half, 0.4 * half, 0.75 * half], rel=1e-3)
+    assert (y[2] + y[3]) / FT == pytest.approx(112.7, abs=0.1)

@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from phugoid.errors import AircraftFileError
@@ -88,6 +89,12 @@ BAD = [
      ["[handling].class", "'V'", "I, II, II-L, II-C, III, IV"]),
     ("unknown flight-phase category", _mutate('altitude = "5000 ft"', 'altitude = "5000 ft"\ncategory = "D"'),
      ["category", "'D'", "A, B, C"]),
+    ("engine position of two values", GOOD.replace("[mass]", '[propulsion]\nengines = [["0 ft", "5 ft"]]\n\n[mass]', 1),
+     ["propulsion.engines[0]", "three lengths"]),
+    ("engine position without a unit", GOOD.replace("[mass]", '[propulsion]\nengines = [[0, "5 ft", "0 ft"]]\n\n[mass]',
+                                                    1), ["propulsion.engines[0][0]", "has no unit"]),
+    ("unknown propulsion key", GOOD.replace("[mass]", '[propulsion]\nengine = []\n\n[mass]', 1),
+     ["[propulsion]", "unknown key 'engine'", "did you mean 'engines'"]),
 ]
 
 
@@ -127,3 +134,10 @@ def test_etkin_notation_converts_to_canonical():
     assert d.CL_alphadot == pytest.approx(-5.896)  # positive Czad is legal data
     assert d.CX_u == pytest.approx(-0.108)
     assert d.Cl_da == pytest.approx(0.01368)  # aileron convention changed
+
+
+def test_engine_positions_are_read_in_si():
+    ac = parse_aircraft(GOOD.replace("[mass]", '[propulsion]\nengines = [["1 ft", "-10 ft", "0.5 m"], '
+                                               '["1 ft", "10 ft", "0.5 m"]]\n\n[mass]', 1), path="two.toml")
+    np.testing.assert_allclose(ac.engine_positions, [[0.3048, -3.048, 0.5], [0.3048, 3.048, 0.5]], rtol=1e-12)
+    assert parse_aircraft(GOOD, path="one.toml").engine_positions == ()

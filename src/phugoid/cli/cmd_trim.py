@@ -33,6 +33,13 @@ def add_trim_arguments(p) -> None:
     turn.add_argument("--pull-up", type=float, metavar="N", help="wings-level pull-up at load factor N")
     p.add_argument("--sideslip", help="sideslip angle, e.g. 5deg: a steady sideslip (straight flight) or an "
                                       "uncoordinated turn")
+    p.add_argument("--engine-out", metavar="N[,M]",
+                   help="straight flight with these engines failed (numbers 1.. in the file's [propulsion] order, "
+                        "left to right for the built-in 747s), rudder, aileron and bank balancing the asymmetric "
+                        "thrust at zero sideslip; with --sideslip at that sideslip, with --bank at that bank "
+                        "(sideslip solved), with --throttle at that throttle of the live engines (flight path "
+                        "solved)")
+    p.add_argument("--throttle", type=float, help="with --engine-out: throttle of the live engines, 0..1")
     p.add_argument("--heading", default="0deg", help="heading, e.g. 90deg (default 0deg)")
     p.add_argument("--method", default="auto", help="trim solver: auto (default), newton, trf, dogbox")
 
@@ -61,14 +68,49 @@ def trim_from_args(args):
     def q(value, dimension, option):
         return None if value is None else quantity_arg(value, dimension, option)
 
-    result = trim(dyn, altitude=q(args.altitude, "length", "--altitude"), airspeed=q(args.speed, "speed", "--speed"),
+    common = dict(altitude=q(args.altitude, "length", "--altitude"), airspeed=q(args.speed, "speed", "--speed"),
                   eas=q(args.eas, "speed", "--eas"), cas=q(args.cas, "speed", "--cas"), mach=args.mach,
                   gamma=q(args.climb, "angle", "--climb"), climb_rate=q(args.climb_rate, "speed", "--climb-rate"),
-                  bank=q(args.bank, "angle", "--bank"), turn_rate=q(args.turn_rate, "angular_rate", "--turn-rate"),
-                  load_factor=args.load_factor, pull_up_load_factor=args.pull_up,
                   sideslip=q(args.sideslip, "angle", "--sideslip"), heading=q(args.heading, "angle", "--heading"),
                   method=args.method, check=False)
+    if getattr(args, "engine_out", None):
+        from ..analysis.trim import trim_engine_out
+
+        if args.climb is not None or args.climb_rate is not None:
+            if args.throttle is not None:
+                from ..errors import InputError
+                raise InputError("--engine-out with --throttle solves the flight path: drop --climb/--climb-rate")
+        return ac, trim_engine_out(dyn, engines_out=_engines_out(args, ac), bank=q(args.bank, "angle", "--bank"),
+                                   throttle=args.throttle, **common)
+    if args.throttle is not None:
+        from ..errors import InputError
+        raise InputError("--throttle applies with --engine-out (a level or climbing trim solves the throttle)")
+    result = trim(dyn, bank=q(args.bank, "angle", "--bank"), turn_rate=q(args.turn_rate, "angular_rate", "--turn-rate"),
+                  load_factor=args.load_factor, pull_up_load_factor=args.pull_up, **common)
     return ac, result
+
+
+def _engines_out(args, aircraft) -> list[int]:
+    """0-based engine indices of --engine-out (numbers from 1), checked against the aircraft file."""
+    from ..errors import InputError
+
+    n = len(aircraft.engine_positions)
+    if n < 2:
+        raise InputError(f"--engine-out: {aircraft.id or aircraft.name} gives {'no' if n == 0 else 'one'} engine "
+                         "position; an engine-out trim needs the [propulsion] engines table of the aircraft file "
+                         "(see docs/aircraft-format.md)")
+    if any(v is not None for v in (args.turn_rate, args.load_factor, args.pull_up)):
+        raise InputError("--engine-out trims straight flight; it does not combine with --turn-rate, --load-factor "
+                         "or --pull-up (--bank is the steady bank of that straight flight)")
+    try:
+        numbers = [int(t) for t in args.engine_out.split(",") if t.strip()]
+    except ValueError:
+        raise InputError(f"--engine-out: cannot read {args.engine_out!r}; give engine numbers 1..{n}, e.g. 1,2") from None
+    bad = [k for k in numbers if not 1 <= k <= n]
+    if bad or not numbers:
+        raise InputError(f"--engine-out: engine numbers must be 1..{n} (the file's [propulsion] order), got "
+                         f"{args.engine_out!r}")
+    return [k - 1 for k in numbers]
 
 
 def run(args) -> int:

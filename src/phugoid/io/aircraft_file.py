@@ -29,8 +29,9 @@ _TOP = {"format": ("str", True), "format_version": ("int", True), "id": ("str", 
         "name": ("str", True), "source": ("str", False), "notes": ("list[str]", False),
         "conventions": ("table", False), "mass": ("table", True), "geometry": ("table", True),
         "controls": ("table", False), "condition": ("list[table]", False),
-        "components": ("table", False), "handling": ("table", False)}
+        "components": ("table", False), "handling": ("table", False), "propulsion": ("table", False)}
 _HANDLING = {"class": ("str", True)}
+_PROPULSION = {"engines": ("list", True)}
 _MASS = {"mass": ("mass", False), "weight": ("force", False), "Ixx": ("inertia", True),
          "Iyy": ("inertia", True), "Izz": ("inertia", True), "Ixy": ("inertia", False),
          "Ixz": ("inertia", False), "Iyz": ("inertia", False), "cg": ("vector:length", False),
@@ -100,6 +101,12 @@ class _Reader:
             return tuple(self.quantity(v, dim, f"{loc}[{i}]") for i, v in enumerate(raw))
         return self.quantity(raw, kind, loc)
 
+    def engine_position(self, raw: Any, loc: str) -> tuple:
+        if not (isinstance(raw, list) and len(raw) == 3):
+            raise self.fail(loc, f"expected a position [x, y, z] of three lengths with units (body axes, from the "
+                                 f"CG's reference point), got {raw!r}")
+        return tuple(self.quantity(v, "length", f"{loc}[{j}]") for j, v in enumerate(raw))
+
     def quantity(self, raw: Any, dimension: str, loc: str) -> float:
         try:
             return parse_quantity(raw, dimension, field=loc)
@@ -153,12 +160,21 @@ class _Reader:
             from ..analysis.handling import normalize_class
 
             aircraft_class = self.guard("[handling].class", lambda: normalize_class(hq_t["class"])[0])
+        engines = ()
+        if "propulsion" in doc:
+            prop_t = self.value(doc, "propulsion", "table", "")
+            self.check_keys(prop_t, _PROPULSION, "[propulsion]")
+            raw = prop_t["engines"]
+            if not (isinstance(raw, list) and raw):
+                raise self.fail("propulsion.engines", "expected a list of engine positions [x, y, z] with units, "
+                                                      f"e.g. [[\"0 ft\", \"-39 ft\", \"0 ft\"]], got {raw!r}")
+            engines = tuple(self.engine_position(e, f"propulsion.engines[{i}]") for i, e in enumerate(raw))
         return self.guard("aircraft", lambda: Aircraft(
             name=self.value(doc, "name", "str", ""), id=self.value(doc, "id", "str", "", default=""),
             source=self.value(doc, "source", "str", "", default=""),
             notes=self.value(doc, "notes", "list[str]", "", default=()),
             conventions=dict(conventions), mass=mass, geometry=geometry,
-            conditions=conditions, controls=controls, aircraft_class=aircraft_class))
+            conditions=conditions, controls=controls, aircraft_class=aircraft_class, engine_positions=engines))
 
     def guard(self, where: str, make):
         try:

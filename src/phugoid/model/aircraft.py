@@ -53,6 +53,8 @@ class Aircraft:
     """An aircraft definition: identity, mass properties, geometry, controls and conditions.
 
     ``aircraft_class`` is the MIL-F-8785C class (I, II-L, II-C, III, IV) when the data state it.
+    ``engine_positions`` ((x, y, z) [m] per engine, body axes, relative to the same reference
+    point as the CG), when the data give them: the engines share the reference thrust.
     """
 
     name: str
@@ -65,9 +67,15 @@ class Aircraft:
     conventions: dict = field(default_factory=dict)
     controls: ControlLimits = field(default_factory=ControlLimits)
     aircraft_class: str = ""
+    engine_positions: tuple = ()
 
     def __post_init__(self):
         object.__setattr__(self, "conditions", tuple(self.conditions))
+        positions = tuple(tuple(float(c) for c in p) for p in self.engine_positions)
+        if any(len(p) != 3 or not all(math.isfinite(c) for c in p) for p in positions):
+            raise InputError(f"aircraft {self.name!r}: engine_positions must be finite (x, y, z) triples [m], got "
+                             f"{self.engine_positions!r}")
+        object.__setattr__(self, "engine_positions", positions)
         names = [c.name for c in self.conditions]
         dupes = sorted({n for n in names if names.count(n) > 1})
         if dupes:
