@@ -6,6 +6,7 @@ import pytest
 
 from phugoid import __version__
 from phugoid.cli.main import main
+from phugoid.units import FT
 
 
 def run(capsys, *argv):
@@ -68,3 +69,11 @@ def test_atmosphere_errors(capsys):
     assert code == 1 and "no unit" in err
     code, _, err = run(capsys, "atmosphere", "100km")
     assert code == 1 and "86" in err
+
+
+def test_show_lists_engine_positions(capsys):
+    assert main(["show", "b747-200-fc3", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert [p[1] / FT for p in d["engine_positions_m"]] == pytest.approx([-73.5, -39.2, 39.2, 73.5], rel=1e-3)
+    assert main(["show", "b747-200-fc3"]) == 0
+    assert "engines (x, y, z" in capsys.readouterr().out

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 
-
 def register(sub) -> None:
     p = sub.add_parser("show", help="show an aircraft: mass, inertia, geometry, conditions, derivatives")
     p.add_argument("aircraft", help="built-in id (see 'phugoid list') or path to a .toml file")
@@ -18,6 +17,7 @@ def aircraft_summary(ac) -> dict:
         "id": ac.id, "name": ac.name, "source": ac.source, "notes": list(ac.notes),
         "conventions": dict(ac.conventions),
         "handling_class": ac.aircraft_class or None,
+        "engine_positions_m": [list(p) for p in ac.engine_positions],
         "mass": {"mass_kg": m.mass, "Ixx_kg_m2": m.Ixx, "Iyy_kg_m2": m.Iyy, "Izz_kg_m2": m.Izz,
                  "Ixy_kg_m2": m.Ixy, "Ixz_kg_m2": m.Ixz, "Iyz_kg_m2": m.Iyz, "cg_m": m.cg.tolist()},
         "geometry": {"reference_area_m2": ac.geometry.area, "mean_aerodynamic_chord_m": ac.geometry.chord,
@@ -60,6 +60,9 @@ def run(args) -> int:
                  ("span", g.span, "m", g.span / FT, "ft"),
                  ("aspect ratio", g.aspect_ratio, "-", "", "")],
                 ("quantity", "SI", "unit", "US", "unit")))
+    if ac.engine_positions:
+        print("engines (x, y, z from the CG reference point, body axes): " + "; ".join(
+            f"{i} ({', '.join(f'{v / FT:.4g}' for v in p)}) ft" for i, p in enumerate(ac.engine_positions, 1)))
     for c in ac.conditions:
         f = c.flight
         print(f"\ncondition {c.name!r}: {c.description}")
