@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 
 def register(sub) -> None:
     p = sub.add_parser("estimate", help="estimate the derivatives from the aircraft's [components] geometry")
-    p.add_argument("aircraft", help="built-in id (see 'phugoid list') or path to a .toml file with [components]")
-    p.add_argument("--condition", help="reference condition name (default: the first)")
+    add_aircraft_arguments(p, needs="[components]")
     p.add_argument("--breakdown", action="store_true", help="show every derivative's contributions and percentages")
     p.add_argument("--json", action="store_true", help="print JSON (derivatives per rad)")
     p.set_defaults(func=run)

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 
 def register(sub) -> None:
     p = sub.add_parser("gust", help="RMS response to continuous turbulence (Dryden, MIL-F-8785C)")
-    p.add_argument("aircraft", help="built-in id (see 'phugoid list') or path to a .toml file")
-    p.add_argument("--condition", help="reference condition name (default: the first)")
+    add_aircraft_arguments(p)
     p.add_argument("--severity", choices=("light", "moderate", "severe"), default="moderate",
                    help="turbulence severity (default moderate)")
     p.add_argument("--height", metavar="H",

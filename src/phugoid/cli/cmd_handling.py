@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 
 def register(sub) -> None:
     p = sub.add_parser("handling", help="handling qualities (MIL-F-8785C): mode criteria, Levels and margins")
-    p.add_argument("aircraft", help="built-in id (see 'phugoid list') or path to a .toml file")
-    p.add_argument("--condition", help="reference condition name (default: every condition)")
+    add_aircraft_arguments(p, condition="every condition")
     p.add_argument("--class", dest="aircraft_class", metavar="CLASS",
                    help="airplane Class I, II (= II-L), II-L, II-C, III or IV (default: from the mass, stated)")
     p.add_argument("--category", help="Flight Phase Category A, B or C (default: from the condition's name, stated)")

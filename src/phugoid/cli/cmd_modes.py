@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 
 def register(sub) -> None:
     p = sub.add_parser("modes", help="longitudinal and lateral modes (eigenvalues, frequency, damping, times)")
-    p.add_argument("aircraft", help="built-in id (see 'phugoid list') or path to a .toml file")
-    p.add_argument("--condition", help="reference condition name (default: the first)")
+    add_aircraft_arguments(p)
     p.add_argument("--json", action="store_true", help="print JSON (SI units named in the keys)")
     p.set_defaults(func=run)
 

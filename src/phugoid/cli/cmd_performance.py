@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 
 def register(sub) -> None:
     p = sub.add_parser("performance", help="point performance: (L/D)max, speeds, stall, climb, ceilings, glide")
-    p.add_argument("aircraft", help="built-in id (see 'phugoid list') or path to a .toml file")
-    p.add_argument("--condition", help="reference condition for mass and polar (default: the first)")
+    add_aircraft_arguments(p, condition="the first; its mass and polar")
     p.add_argument("--altitude", nargs="+", metavar="ALT",
                    help="geometric altitude(s) with unit, e.g. 0ft 10000ft (default: the condition's)")
     p.add_argument("--cd0", type=float, help="zero-lift drag coefficient (default: fitted from the derivatives)")

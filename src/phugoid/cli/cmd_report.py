@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 
 def register(sub) -> None:
     p = sub.add_parser(
@@ -11,8 +13,7 @@ def register(sub) -> None:
                     "(pip install 'phugoid[plot]'); without it the report has every table and says so. "
                     "A section that cannot be made is marked 'not available' with the reason.",
         epilog="example:  phugoid report cessna-182 --out report.html")
-    p.add_argument("aircraft", help="built-in id (see 'phugoid list') or path to a .toml file")
-    p.add_argument("--condition", help="reference condition name (default: the aircraft's first)")
+    add_aircraft_arguments(p)
     p.add_argument("--out", "-o", default="report.html", metavar="FILE.html",
                    help="output file (default report.html)")
     p.add_argument("--no-figures", action="store_true", help="tables only (no matplotlib needed)")

@@ -2,18 +2,19 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 import math
 
 
 def register(sub) -> None:
     p = sub.add_parser("response", help="step, impulse, pulse or doublet response of the linear model")
-    p.add_argument("aircraft", help="built-in id (see 'phugoid list') or path to a .toml file")
+    add_aircraft_arguments(p)
     p.add_argument("--input", required=True,
                    help="INPUT:SHAPE:AMPLITUDE[:WIDTH], e.g. aileron:step:2deg, elevator:doublet:-1deg:1s, "
                         "thrust:step:1000N, rudder:impulse:1deg (impulse area in unit*s)")
     p.add_argument("--duration", default="20", help="duration [s], or with a unit (default 20)")
     p.add_argument("--dt", help="time step [s], or with a unit (default: from the fastest mode)")
-    p.add_argument("--condition", help="reference condition name (default: the first)")
     p.add_argument("--csv", metavar="FILE", help="write the full time history to a CSV file")
     p.add_argument("--json", action="store_true", help="print the time history as JSON")
     p.set_defaults(func=run)

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 
 def register(sub) -> None:
     p = sub.add_parser("sensitivity", help="sensitivity of every mode to geometric and mass parameters")
-    p.add_argument("aircraft", help="built-in id or path to a .toml file with [components]")
-    p.add_argument("--condition", help="reference condition name (default: the first)")
+    add_aircraft_arguments(p, needs="[components]")
     p.add_argument("--top", type=int, default=20, help="rows of the ranked table (default 20)")
     p.add_argument("--json", action="store_true", help="print JSON (all entries, tornado data included)")
     p.set_defaults(func=run)

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 
 def register(sub) -> None:
     p = sub.add_parser("show", help="show an aircraft: mass, inertia, geometry, conditions, derivatives")
-    p.add_argument("aircraft", help="built-in id (see 'phugoid list') or path to a .toml file")
+    add_aircraft_arguments(p, condition=None)
     p.add_argument("--json", action="store_true", help="print JSON (SI units, named in the keys)")
     p.set_defaults(func=run)
 

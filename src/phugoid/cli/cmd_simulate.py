@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 import argparse
 
 #: Columns the text summary shows, when the model provides them.
@@ -19,8 +21,7 @@ def register(sub) -> None:
                     "(offsets from the trim controls). Exit status 3 when the run ends early (an event).",
         epilog=INPUT_GRAMMAR + "\n\nexample:  phugoid simulate cessna-182 --input elevator:doublet:2deg:1s@1s "
                                "--duration 20 --plot run.png")
-    p.add_argument("aircraft", help="built-in aircraft id (see `phugoid list`) or an aircraft file")
-    p.add_argument("--condition", help="reference condition name (default: the aircraft's first)")
+    add_aircraft_arguments(p)
     p.add_argument("--input", "-i", action="append", default=[], metavar="SPEC",
                    help="pilot input, e.g. elevator:doublet:2deg:1s@1s (repeatable; grammar below)")
     p.add_argument("--duration", default="30", help="run length, seconds or with a unit (default 30)")

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 
 def register(sub) -> None:
     p = sub.add_parser("static", help="static stability: neutral points, static margin, trim curve")
-    p.add_argument("aircraft", help="built-in id (see 'phugoid list') or path to a .toml file")
-    p.add_argument("--condition", help="reference condition name (default: the first)")
+    add_aircraft_arguments(p)
     p.add_argument("--speeds", help="comma-separated true airspeeds for the trim curve, e.g. 80kt,100kt,120kt")
     p.add_argument("--derivatives-only", action="store_true",
                    help="use the condition's derivative set even when component geometry exists")

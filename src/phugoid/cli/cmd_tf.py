@@ -2,17 +2,18 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 LONGITUDINAL_INPUTS = ("elevator", "thrust")
 LATERAL_INPUTS = ("aileron", "rudder")
 
 
 def register(sub) -> None:
     p = sub.add_parser("tf", help="transfer function output/input: polynomials, zeros, poles, time-constant form")
-    p.add_argument("aircraft", help="built-in id (see 'phugoid list') or path to a .toml file")
+    add_aircraft_arguments(p)
     p.add_argument("--input", required=True, help="elevator, thrust, aileron or rudder")
     p.add_argument("--output", required=True,
                    help="u, alpha, q, theta (pitch), gamma, nz; beta, p, r, phi (bank), psi (heading), ny")
-    p.add_argument("--condition", help="reference condition name (default: the first)")
     p.add_argument("--json", action="store_true", help="print JSON (SI units, radians)")
     p.set_defaults(func=run)
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from .arguments import add_aircraft_arguments
+
 import argparse
 
 _EPILOG = """examples:
@@ -15,8 +17,7 @@ equation fails and why) or the arguments are wrong."""
 
 def add_trim_arguments(p) -> None:
     """The flight-condition options shared by ``trim`` and ``linearize``."""
-    p.add_argument("aircraft", help="built-in aircraft id (see `phugoid list`) or an aircraft file")
-    p.add_argument("--condition", help="reference condition name (default: the aircraft's first)")
+    add_aircraft_arguments(p)
     p.add_argument("--altitude", help="altitude with its unit, e.g. 5000ft (default: the reference condition's)")
     speed = p.add_mutually_exclusive_group()
     speed.add_argument("--speed", help="true airspeed with its unit, e.g. 120kt (default: the reference's)")
