@@ -187,3 +187,29 @@ def test_dryden_turbulence_drives_the_nonlinear_model():
     zero = DrydenTurbulence(DrydenParameters(0.0, 0.0, 0.0, 500.0, 500.0, 500.0), V, ac.geometry.span, 10.0, seed=1)
     still = simulate(AircraftDynamics.from_aircraft(ac, turbulence=zero), 10.0)
     np.testing.assert_allclose(still["alpha"], still["alpha"][0], atol=1e-12)
+
+
+def test_independent_realizations_follow_their_trajectories_in_a_batch():
+    # three fields in one object; trajectory k of a batch run sees field k: the same history as a
+    # single run through that field alone
+    from phugoid import AircraftDynamics, load_aircraft
+    from phugoid.simulation import simulate, simulate_batch
+
+    ac = load_aircraft("cessna-182")
+    V = ac.condition().flight.airspeed
+    params = mil_f_8785c_parameters(5000 * FT, "light")
+    fields = DrydenTurbulence(params, V, ac.geometry.span, 2.0, seed=4, realizations=3)
+    assert fields.velocity.shape[1:] == (3, 3)
+    assert not np.allclose(fields.velocity[:, 0], fields.velocity[:, 1])
+    batch = simulate_batch(AircraftDynamics.from_aircraft(ac, turbulence=fields), 2.0, n=3)
+
+    def only(k):  # field k alone, for a single run (realization axis first)
+        return lambda t, pos, v: GustSample(*(np.broadcast_to(a[k], np.shape(v)) for a in fields.sample(t)))
+
+    for k in (0, 2):
+        single = simulate(AircraftDynamics.from_aircraft(ac, turbulence=only(k)), 2.0)
+        np.testing.assert_allclose(batch["alpha"][k], single["alpha"], rtol=0, atol=1e-12)
+    with pytest.raises(InputError, match="one realization per trajectory"):
+        fields(0.0, np.zeros((2, 3)), np.ones((2, 3)))
+    with pytest.raises(InputError, match="realizations"):
+        DrydenTurbulence(params, V, 10.0, 1.0, realizations=0)

@@ -198,17 +198,23 @@ class DrydenTurbulence:
     shortest filter time constant, at most 0.01 s) and the random ``seed``. Call it as the
     turbulence model of :class:`~phugoid.dynamics.AircraftDynamics`:
     ``turbulence(t, position_ned, v_air_body) -> GustSample`` (body axes, m/s and rad/s).
-    ``rates=False`` leaves out the gust rates p_g, q_g, r_g.
+    ``rates=False`` leaves out the gust rates p_g, q_g, r_g. ``realizations=N`` generates N
+    independent fields, one per trajectory of a batch run (the model then returns (N, 3)
+    for a batch of N; :func:`phugoid.simulation.simulate_batch` holds ended trajectories in
+    place, so row k stays trajectory k).
     """
 
     def __init__(self, params: DrydenParameters, airspeed: float, span: float, duration: float, *,
-                 dt: float | None = None, seed: int | None = None, rates: bool = True):
+                 dt: float | None = None, seed: int | None = None, rates: bool = True, realizations: int = 1):
         from scipy.linalg import expm
         from scipy.signal import lfilter, ss2tf
 
         V = check_finite("turbulence airspeed", airspeed, positive=True)
         b = check_finite("wing span", span, positive=True)
         T = check_finite("turbulence duration", duration, positive=True)
+        if isinstance(realizations, bool) or not isinstance(realizations, int) or realizations < 1:
+            raise InputError(f"turbulence realizations must be a whole number >= 1, got {realizations!r}")
+        R = realizations
         A, B, C, self.sigma_p = dryden_filters(params, V, b)
         fastest = min(params.L_u, params.L_v / math.sqrt(3.0), params.L_w / math.sqrt(3.0), 3.0 * b / math.pi) / V
         h = min(0.01, 0.1 * fastest) if dt is None else check_finite("turbulence dt", dt, positive=True)
@@ -226,40 +232,50 @@ class DrydenTurbulence:
         burn = int(math.ceil(10.0 * max(params.L_u, params.L_v, params.L_w) / V / h))
         steps = int(math.ceil(T / h)) + 2
         rng = np.random.default_rng(seed)
-        y = np.zeros((burn + steps, C.shape[0]))
+        y = np.zeros((burn + steps, R, C.shape[0]))
         for states in ((0,), (1, 2, 7), (3, 4, 6), (5,)):
             idx = np.array(states)
             Fb, Sb = F[np.ix_(idx, idx)], _sqrt_psd(Q[np.ix_(idx, idx)])
             Cb = C[:, idx]
             for j in range(len(idx)):
                 num, den = ss2tf(Fb, Sb, Cb, np.zeros((C.shape[0], len(idx))), input=j)
-                white = rng.standard_normal(burn + steps)
+                white = rng.standard_normal((burn + steps, R))
                 for out in np.flatnonzero(np.any(Cb != 0.0, axis=1)):
                     # x_k+1 = F x_k + S n_k, y_k = C x_k: one step of delay in the numerator
-                    y[:, out] += lfilter(num[out], den, white)
-        y = y[burn:]
+                    y[:, :, out] += lfilter(num[out], den, white, axis=0)
+        y = y[burn:] if R > 1 else y[burn:, 0]
         self.params, self.airspeed, self.span, self.dt, self.seed = params, V, b, h, seed
         self.time = np.arange(steps) * h
-        self.velocity = y[:, :3]                                    # u_g, v_g, w_g [m/s]
-        self.rates = y[:, 3:] if rates else None                    # p_g, q_g, r_g [rad/s]
+        self.realizations = R
+        self.velocity = y[..., :3]                       # u_g, v_g, w_g [m/s], (steps, [R,] 3)
+        self.rates = y[..., 3:] if rates else None       # p_g, q_g, r_g [rad/s]
 
     def sample(self, t) -> GustSample:
-        """Gust velocity [m/s] and rates [rad/s] (body axes) at time(s) ``t`` [s], shape t.shape + (3,)."""
+        """Gust velocity [m/s] and rates [rad/s] (body axes) at time(s) ``t`` [s]: shape
+        t.shape + (3,), or (realizations,) + t.shape + (3,) (the batch axis first, as in states)."""
         t = np.asarray(t, dtype=float)
         if np.any(t < 0.0) or np.any(t > self.time[-1]):
             raise InputError(f"turbulence asked at t = {np.min(t):.6g}..{np.max(t):.6g} s, outside the generated "
                              f"0..{self.time[-1]:.6g} s; generate it with a longer duration")
+        k = np.minimum((t / self.dt).astype(int), len(self.time) - 2)
+        f = (t - self.time[k]) / self.dt
+        f = f.reshape(f.shape + (1,) * (self.velocity.ndim - 1))
 
         def at(series):
-            return np.stack([np.interp(t, self.time, series[:, i]) for i in range(3)], axis=-1)
+            value = (1.0 - f) * series[k] + f * series[k + 1]
+            return np.moveaxis(value, -2, 0) if self.realizations > 1 else value
 
         return GustSample(at(self.velocity), None if self.rates is None else at(self.rates))
 
     def __call__(self, t, position_ned, v_air_body):
         g = self.sample(t)
         shape = np.shape(v_air_body)
-        return GustSample(np.broadcast_to(g.velocity_body, shape),
-                          None if g.rates_body is None else np.broadcast_to(g.rates_body, shape))
+        try:
+            return GustSample(np.broadcast_to(g.velocity_body, shape),
+                              None if g.rates_body is None else np.broadcast_to(g.rates_body, shape))
+        except ValueError:
+            raise InputError(f"turbulence with {self.realizations} realizations asked for a state batch of shape "
+                             f"{shape[:-1]}: give one realization per trajectory") from None
 
 
 @dataclass(frozen=True)
