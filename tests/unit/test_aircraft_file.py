@@ -95,6 +95,14 @@ BAD = [
                                                     1), ["propulsion.engines[0][0]", "has no unit"]),
     ("unknown propulsion key", GOOD.replace("[mass]", '[propulsion]\nengine = []\n\n[mass]', 1),
      ["[propulsion]", "unknown key 'engine'", "did you mean 'engines'"]),
+    ("induced drag without cd0", GOOD.replace("[mass]", '[performance]\noswald = 0.8\n\n[mass]', 1),
+     ["[performance]", "cd0 together with k or oswald"]),
+    ("thrust and power", GOOD.replace("[mass]", '[performance]\nthrust = "1000 lbf"\npower = "230 hp"\n\n[mass]', 1),
+     ["[performance]", "not both"]),
+    ("power without unit", GOOD.replace("[mass]", '[performance]\npower = 230\n\n[mass]', 1),
+     ["performance.power", "has no unit"]),
+    ("performance number as string", GOOD.replace("[mass]", '[performance]\ncl_max = "1.6"\n\n[mass]', 1),
+     ["performance.cl_max", "plain number"]),
 ]
 
 
@@ -141,3 +149,14 @@ def test_engine_positions_are_read_in_si():
                                                '["1 ft", "10 ft", "0.5 m"]]\n\n[mass]', 1), path="two.toml")
     np.testing.assert_allclose(ac.engine_positions, [[0.3048, -3.048, 0.5], [0.3048, 3.048, 0.5]], rtol=1e-12)
     assert parse_aircraft(GOOD, path="one.toml").engine_positions == ()
+
+
+PERFORMANCE = GOOD.replace("[mass]", '[performance]\nsource = "test data"\ncl_max = 1.6\ncd0 = 0.027\n'
+                                     'oswald = 0.8\npower = "230 hp"\nprop_efficiency = 0.8\n\n[mass]', 1)
+
+
+def test_performance_table_is_read_in_si():
+    perf = parse_aircraft(PERFORMANCE, path="perf.toml").performance
+    assert (perf.cl_max, perf.cd0, perf.oswald, perf.prop_efficiency) == (1.6, 0.027, 0.8, 0.8)
+    assert perf.power == pytest.approx(230 * 745.69987, rel=1e-6)   # mechanical horsepower, 550 ft lbf/s
+    assert perf.source == "test data" and parse_aircraft(GOOD, path="g.toml").performance is None

@@ -265,3 +265,21 @@ def test_performance_result_plot():
         assert ax.get_title().endswith("(polar estimated)")
     finally:
         plt.close(fig)
+
+
+def test_aircraft_file_performance_data_are_the_defaults():
+    # the same numbers given as arguments and in a [performance] table give the same result
+    from phugoid.analysis.performance import DragPolar, PropellerPower, aircraft_performance
+    from phugoid.io.aircraft_file import parse_aircraft
+    from tests.unit.test_aircraft_file import PERFORMANCE
+
+    ac = parse_aircraft(PERFORMANCE, path="perf.toml")
+    from_file = aircraft_performance(ac)
+    given = aircraft_performance(ac, polar=DragPolar.from_oswald(0.027, 0.8, ac.geometry.aspect_ratio, 1.6),
+                                 propulsion=PropellerPower(230 * 745.69987, 0.8))
+    assert [it.value for it in from_file.items] == pytest.approx([it.value for it in given.items])
+    assert any("[performance] (test data)" in n for n in from_file.assumptions)
+    stall = next(it for it in from_file.items if "stall" in it.title)
+    assert stall.value is not None and stall.value > 0
+    # an argument still overrides the file
+    assert aircraft_performance(ac, CL_max=2.0).polar.CL_max == 2.0

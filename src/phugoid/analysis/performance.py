@@ -508,19 +508,35 @@ def aircraft_performance(aircraft: Aircraft, condition: ReferenceCondition | str
                          propulsion: Propulsion | None = None, CL_max: float | None = None) -> PerformanceResult:
     """Performance of ``aircraft`` with the mass and reference area at a condition.
 
-    ``altitude`` [m] defaults to the condition's. Without ``polar`` the polar is fitted
-    from the condition's derivatives (:meth:`DragPolar.from_derivatives`, flagged in the
-    result); ``CL_max`` then sets its CLmax. No propulsion data is guessed.
+    ``altitude`` [m] defaults to the condition's. ``polar``, ``propulsion`` and ``CL_max``
+    default to the aircraft file's ``[performance]`` data; without a polar there the polar is
+    fitted from the condition's derivatives (:meth:`DragPolar.from_derivatives`, flagged in
+    the result). No propulsion data is guessed.
     """
     cond = condition if isinstance(condition, ReferenceCondition) else aircraft.condition(condition)
     label = f"{aircraft.id or aircraft.name} {cond.name}"
+    data = aircraft.performance
+    notes = []
+    if data is not None:
+        where = f"the aircraft file's [performance]{' (' + data.source + ')' if data.source else ''}"
+        if CL_max is None and data.cl_max is not None:
+            CL_max = data.cl_max
+            notes.append(f"CL_max from {where}")
+        if polar is None and data.cd0 is not None:
+            polar = (DragPolar(data.cd0, data.k, CL_max, where) if data.k is not None else
+                     DragPolar.from_oswald(data.cd0, data.oswald, aircraft.geometry.aspect_ratio, CL_max, where))
+        if propulsion is None and (data.thrust or data.power):
+            n = 1.0 if data.density_exponent is None else data.density_exponent
+            propulsion = (JetThrust(data.thrust, n) if data.thrust else
+                          PropellerPower(data.power, data.prop_efficiency or 0.8, n))
+            notes.append(f"engine data from {where}"
+                         + ("; propeller efficiency 0.8 assumed" if data.power and not data.prop_efficiency else ""))
     if polar is None:
         polar = DragPolar.from_derivatives(cond.derivatives, CL_max, where=f" of {label}")
-        notes = (f"polar fitted at the condition's Mach {cond.flight.mach:.3f}",)
-    else:
-        if CL_max is not None:
-            polar = DragPolar(polar.CD0, polar.K, CL_max, polar.source, polar.estimated)
-        notes = ()
+        notes.append(f"polar fitted at the condition's Mach {cond.flight.mach:.3f}")
+    elif CL_max is not None:
+        polar = DragPolar(polar.CD0, polar.K, CL_max, polar.source, polar.estimated)
+    notes = tuple(notes)
     h = cond.flight.altitude if altitude is None else altitude
     return performance(polar, propulsion, mass=aircraft.mass_at(cond).mass, area=aircraft.geometry.area,
                        altitude=h, name=label, assumptions=notes)

@@ -6,7 +6,10 @@ from .arguments import add_aircraft_arguments
 
 
 def register(sub) -> None:
-    p = sub.add_parser("performance", help="point performance: (L/D)max, speeds, stall, climb, ceilings, glide")
+    p = sub.add_parser("performance", help="point performance: (L/D)max, speeds, stall, climb, ceilings, glide",
+                       description="Point performance of AIRCRAFT. The polar, CL_max and engine data come from "
+                                   "the aircraft file's [performance] table where it has one; the options below "
+                                   "override it.")
     add_aircraft_arguments(p, condition="the first; its mass and polar")
     p.add_argument("--altitude", nargs="+", metavar="ALT",
                    help="geometric altitude(s) with unit, e.g. 0ft 10000ft (default: the condition's)")

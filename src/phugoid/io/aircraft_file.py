@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import AircraftFileError, InputError
-from ..model import (Aircraft, ControlLimits, FlightCondition, Geometry, MassProperties,
+from ..model import (Aircraft, ControlLimits, FlightCondition, Geometry, MassProperties, PerformanceData,
                      ReferenceCondition, StabilityDerivatives)
 from ..model.derivatives import from_etkin_stability_axes
 from ..units import parse_quantity
@@ -29,9 +29,14 @@ _TOP = {"format": ("str", True), "format_version": ("int", True), "id": ("str", 
         "name": ("str", True), "source": ("str", False), "notes": ("list[str]", False),
         "conventions": ("table", False), "mass": ("table", True), "geometry": ("table", True),
         "controls": ("table", False), "condition": ("list[table]", False),
-        "components": ("table", False), "handling": ("table", False), "propulsion": ("table", False)}
+        "components": ("table", False), "handling": ("table", False), "propulsion": ("table", False),
+        "performance": ("table", False)}
 _HANDLING = {"class": ("str", True)}
 _PROPULSION = {"engines": ("list", True)}
+_PERFORMANCE = {"cl_max": ("number", False), "cd0": ("number", False), "k": ("number", False),
+                "oswald": ("number", False), "thrust": ("force", False), "power": ("power", False),
+                "prop_efficiency": ("number", False), "density_exponent": ("number", False),
+                "source": ("str", False)}
 _MASS = {"mass": ("mass", False), "weight": ("force", False), "Ixx": ("inertia", True),
          "Iyy": ("inertia", True), "Izz": ("inertia", True), "Ixy": ("inertia", False),
          "Ixz": ("inertia", False), "Iyz": ("inertia", False), "cg": ("vector:length", False),
@@ -169,12 +174,21 @@ class _Reader:
                 raise self.fail("propulsion.engines", "expected a list of engine positions [x, y, z] with units, "
                                                       f"e.g. [[\"0 ft\", \"-39 ft\", \"0 ft\"]], got {raw!r}")
             engines = tuple(self.engine_position(e, f"propulsion.engines[{i}]") for i, e in enumerate(raw))
+        performance = None
+        if "performance" in doc:
+            perf_t = self.value(doc, "performance", "table", "")
+            self.check_keys(perf_t, _PERFORMANCE, "[performance]")
+            values = {k: (self.number(perf_t[k], f"performance.{k}") if kind == "number"
+                          else self.value(perf_t, k, kind, "performance"))
+                      for k, (kind, _) in _PERFORMANCE.items() if k in perf_t}
+            performance = self.guard("[performance]", lambda: PerformanceData(**values))
         return self.guard("aircraft", lambda: Aircraft(
             name=self.value(doc, "name", "str", ""), id=self.value(doc, "id", "str", "", default=""),
             source=self.value(doc, "source", "str", "", default=""),
             notes=self.value(doc, "notes", "list[str]", "", default=()),
             conventions=dict(conventions), mass=mass, geometry=geometry,
-            conditions=conditions, controls=controls, aircraft_class=aircraft_class, engine_positions=engines))
+            conditions=conditions, controls=controls, aircraft_class=aircraft_class, engine_positions=engines,
+            performance=performance))
 
     def guard(self, where: str, make):
         try:

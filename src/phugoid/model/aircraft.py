@@ -49,12 +49,50 @@ class ReferenceCondition:
 
 
 @dataclass(frozen=True)
+class PerformanceData:
+    """Point-performance data of an aircraft file's ``[performance]`` table (all optional):
+    clean ``cl_max`` [-]; a drag polar ``cd0`` [-] with ``k`` [-] or ``oswald`` [-]; a jet's
+    sea-level ``thrust`` [N] or a propeller's sea-level shaft ``power`` [W] with
+    ``prop_efficiency`` [-]; the ``density_exponent`` of the engine's lapse; ``source``."""
+
+    cl_max: float | None = None
+    cd0: float | None = None
+    k: float | None = None
+    oswald: float | None = None
+    thrust: float | None = None
+    power: float | None = None
+    prop_efficiency: float | None = None
+    density_exponent: float | None = None
+    source: str = ""
+
+    def __post_init__(self):
+        for name in ("cl_max", "cd0", "k", "oswald", "thrust", "power", "prop_efficiency"):
+            v = getattr(self, name)
+            if v is not None and not (math.isfinite(v) and v > 0.0):
+                raise InputError(f"performance.{name} must be a positive finite number, got {v!r}")
+        if self.density_exponent is not None and not (math.isfinite(self.density_exponent)
+                                                      and self.density_exponent >= 0.0):
+            raise InputError(f"performance.density_exponent must be >= 0, got {self.density_exponent!r}")
+        if self.k is not None and self.oswald is not None:
+            raise InputError("performance: give k or oswald for the induced drag, not both")
+        if (self.k is not None or self.oswald is not None) != (self.cd0 is not None):
+            raise InputError("performance: a drag polar needs cd0 together with k or oswald "
+                             "(or give none of them to fit the polar from the derivatives)")
+        if self.thrust is not None and self.power is not None:
+            raise InputError("performance: give thrust (jet) or power (propeller), not both")
+        if self.prop_efficiency is not None and (self.power is None or self.prop_efficiency > 1.0):
+            raise InputError(f"performance.prop_efficiency ({self.prop_efficiency!r}) applies to a propeller power "
+                             "and lies in (0, 1]")
+
+
+@dataclass(frozen=True)
 class Aircraft:
     """An aircraft definition: identity, mass properties, geometry, controls and conditions.
 
     ``aircraft_class`` is the MIL-F-8785C class (I, II-L, II-C, III, IV) when the data state it.
     ``engine_positions`` ((x, y, z) [m] per engine, body axes, relative to the same reference
     point as the CG), when the data give them: the engines share the reference thrust.
+    ``performance``: :class:`PerformanceData`, when the data give any.
     """
 
     name: str
@@ -68,6 +106,7 @@ class Aircraft:
     controls: ControlLimits = field(default_factory=ControlLimits)
     aircraft_class: str = ""
     engine_positions: tuple = ()
+    performance: PerformanceData | None = None
 
     def __post_init__(self):
         object.__setattr__(self, "conditions", tuple(self.conditions))
