@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from .arguments import add_aircraft_arguments
-
 import math
+
+from .arguments import add_aircraft_arguments
 
 
 def register(sub) -> None:

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from .arguments import add_aircraft_arguments
-
 import argparse
+
+from .arguments import add_aircraft_arguments
 
 #: Columns the text summary shows, when the model provides them.
 _MAIN = ("V", "alpha", "beta", "theta", "phi", "psi", "p", "q", "r", "gamma", "altitude", "mach", "qbar",
@@ -122,14 +122,15 @@ def run(args) -> int:
 
 def _disturbance(args, duration: float):
     """The turbulence model of --turbulence and --gust (None without them)."""
+    from ..errors import InputError
+
     if not args.turbulence:
         for given, option in ((args.wind_20ft, "--wind-20ft"), (args.turbulence_height, "--turbulence-height")):
             if given:
-                from ..errors import InputError
                 raise InputError(f"{option} only applies with --turbulence")
     if not args.turbulence and not args.gust:
         return None
-    from ..core.turbulence import CombinedTurbulence, DiscreteGust, DrydenTurbulence, mil_f_8785c_parameters
+    from ..core.turbulence import CombinedTurbulence, DrydenTurbulence, mil_f_8785c_parameters
     from ..io.aircraft_file import load_aircraft
     from .output import quantity_arg
 
@@ -141,7 +142,6 @@ def _disturbance(args, duration: float):
         height = (quantity_arg(args.turbulence_height, "length", "--turbulence-height") if args.turbulence_height
                   else flight.altitude)
         if height <= 0.0:
-            from ..errors import InputError
             raise InputError(f"--turbulence: the condition is at {flight.altitude:.0f} m; give the height above the "
                              "ground, e.g. --turbulence-height 500ft")
         params = mil_f_8785c_parameters(height, args.turbulence, wind_20ft=w20)

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from .arguments import add_aircraft_arguments
-
 import argparse
+
+from .arguments import add_aircraft_arguments
 
 _EPILOG = """examples:
   phugoid trim cessna-182 --altitude 5000ft --speed 120kt
