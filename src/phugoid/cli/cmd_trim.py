@@ -60,6 +60,7 @@ def trim_from_args(args):
     """(aircraft, TrimResult) of the parsed options; the result may be a failure (not raised)."""
     from ..analysis.trim import trim
     from ..dynamics import AircraftDynamics
+    from ..errors import InputError
     from ..io.aircraft_file import load_aircraft
     from .output import quantity_arg
 
@@ -77,14 +78,11 @@ def trim_from_args(args):
     if getattr(args, "engine_out", None):
         from ..analysis.trim import trim_engine_out
 
-        if args.climb is not None or args.climb_rate is not None:
-            if args.throttle is not None:
-                from ..errors import InputError
-                raise InputError("--engine-out with --throttle solves the flight path: drop --climb/--climb-rate")
+        if args.throttle is not None and (args.climb is not None or args.climb_rate is not None):
+            raise InputError("--engine-out with --throttle solves the flight path: drop --climb/--climb-rate")
         return ac, trim_engine_out(dyn, engines_out=_engines_out(args, ac), bank=q(args.bank, "angle", "--bank"),
                                    throttle=args.throttle, **common)
     if args.throttle is not None:
-        from ..errors import InputError
         raise InputError("--throttle applies with --engine-out (a level or climbing trim solves the throttle)")
     result = trim(dyn, bank=q(args.bank, "angle", "--bank"), turn_rate=q(args.turn_rate, "angular_rate", "--turn-rate"),
                   load_factor=args.load_factor, pull_up_load_factor=args.pull_up, **common)
