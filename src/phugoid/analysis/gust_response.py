@@ -42,9 +42,13 @@ class GustResponse:
         return {"aircraft": self.aircraft, "condition": self.condition, "airspeed_m_s": self.airspeed,
                 "turbulence": {"sigma_u_m_s": p.sigma_u, "sigma_v_m_s": p.sigma_v, "sigma_w_m_s": p.sigma_w,
                                "L_u_m": p.L_u, "L_v_m": p.L_v, "L_w_m": p.L_w},
-                "rms": {f"{k}_{self.units[k].replace('/', '_')}" if self.units[k] not in ("1", "g") else
-                        (f"{k}_g" if self.units[k] == "g" else k): v for k, v in self.rms.items()},
+                "rms": {_key(k, self.units[k]): v for k, v in self.rms.items()},
                 "notes": list(self.notes)}
+
+
+def _key(name: str, unit: str) -> str:
+    """JSON key with the unit: ``alpha_rad``, ``q_rad_s``, ``nz_g``; plain ``name`` when unitless."""
+    return name if unit in ("1", "") else f"{name}_{unit.replace('/', '_')}"
 
 
 def covariance_rms(model, gust_inputs, params: DrydenParameters, airspeed: float, span: float) -> dict:
