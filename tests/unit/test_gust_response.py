@@ -110,3 +110,11 @@ def test_an_unstable_mode_has_no_stationary_response():
                     input_units=["m/s"])
     with pytest.raises(InputError, match="not stable"):
         covariance_rms(m, ("w_gust",), mil_f_8785c_parameters(300.0), 50.0, 10.0)
+
+
+def test_an_axis_with_an_unstable_mode_is_left_out_and_said():
+    # Roskam Airplane J FC3 (M 0.90): the lateral small-perturbation model has an unstable spiral
+    res = gust_response(load_aircraft("b747-200-fc3"))
+    assert res.rms["beta"] is None and res.rms["phi"] is None
+    assert res.rms["nz"] > 0 and res.rms["alpha"] > 0
+    assert any("lateral" in n and "not stable" in n for n in res.notes)

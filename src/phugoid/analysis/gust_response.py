@@ -26,8 +26,9 @@ _GUST_ROWS = {"u_gust": 0, "v_gust": 1, "w_gust": 2, "p_gust": 3, "q_gust": 4, "
 
 @dataclass(frozen=True)
 class GustResponse:
-    """RMS responses ``rms`` (output name -> value) with ``units``, for the turbulence
-    ``params`` flown through at ``airspeed`` [m/s]; ``notes`` state the assumptions."""
+    """RMS responses ``rms`` (output name -> value, None on an axis with an unstable mode)
+    with ``units``, for the turbulence ``params`` flown through at ``airspeed`` [m/s];
+    ``notes`` state the assumptions and the axes left out."""
 
     aircraft: str
     condition: str
@@ -102,9 +103,12 @@ def gust_response(aircraft, condition: str | None = None, *, severity: str = "mo
     V, b = cond.flight.airspeed, aircraft.geometry.span
     rms, units = {}, {}
     for model, gusts in ((lon, LONGITUDINAL_GUSTS), (lat, LATERAL_GUSTS)):
-        values = covariance_rms(model, gusts, params, V, b)
-        rms.update(values)
         units.update({n: u for n, u in zip(model.output_names, model.output_units)})
+        try:
+            rms.update(covariance_rms(model, gusts, params, V, b))
+        except InputError as exc:   # an unstable mode (e.g. the spiral): no stationary RMS on this axis
+            rms.update(dict.fromkeys(model.output_names))
+            notes.append(str(exc))
     notes.append("linear small-perturbation response (covariance analysis), decoupled axes, body-axis gusts, "
                  "controls fixed")
     return GustResponse(aircraft.id or aircraft.name, cond.name, params, V, rms, units, tuple(notes))

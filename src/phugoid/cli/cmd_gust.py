@@ -34,7 +34,9 @@ def run(args) -> int:
     rows = []
     for name, value in res.rms.items():
         unit = res.units[name]
-        if unit.startswith("rad"):
+        if value is None:
+            rows.append((name, "-", unit))
+        elif unit.startswith("rad"):
             rows.append((name, value * 57.29577951308232, unit.replace("rad", "deg")))
         else:
             rows.append((name, value, unit))

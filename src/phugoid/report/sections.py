@@ -692,7 +692,9 @@ def turbulence(ctx: Context) -> Part:
     rows = []
     for name, unit in first.units.items():
         scale, shown = (57.29577951308232, unit.replace("rad", "deg")) if unit.startswith("rad") else (1.0, unit)
-        rows.append((name, shown, *(num(results[s].rms[name] * scale) if s in results else "–" for s in severities)))
+        rows.append((name, shown, *(num(results[s].rms[name] * scale)
+                                    if s in results and results[s].rms[name] is not None else "–"
+                                    for s in severities)))
     out.append(table(("output", "unit", *(f"RMS, {s}" for s in severities)), rows,
                      caption="Root-mean-square response to continuous turbulence (MIL-F-8785C Dryden spectra)"))
     out.append(bullets(list(first.notes), "notes"))
