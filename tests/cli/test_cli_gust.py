@@ -26,3 +26,9 @@ def test_text_and_height_option(capsys):
 def test_sea_level_condition_asks_for_a_height(capsys):
     assert main(["gust", "navion"]) != 0
     assert "--height" in capsys.readouterr().err
+
+
+def test_plot_file(capsys, tmp_path):
+    png = tmp_path / "psd.png"
+    assert main(["gust", "cessna-182", "--plot", str(png)]) == 0
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -118,3 +118,19 @@ def test_an_axis_with_an_unstable_mode_is_left_out_and_said():
     assert res.rms["beta"] is None and res.rms["phi"] is None
     assert res.rms["nz"] > 0 and res.rms["alpha"] > 0
     assert any("lateral" in n and "not stable" in n for n in res.notes)
+
+
+def test_spectra_integrate_to_the_covariance_rms_and_plot():
+    # the frequency-domain route (one-sided PSD from the transfer functions, integrated over
+    # 0..inf by quadrature) against the Lyapunov covariance: two computations of one variance
+    from scipy.integrate import quad
+
+    res = gust_response(load_aircraft("cessna-182"), severity="light")
+    for name in ("nz", "alpha", "beta"):
+        total = sum(quad(lambda w: float(res.psd(name, w)[0]), lo, hi, limit=200)[0]
+                    for lo, hi in ((0.0, 0.1), (0.1, 1.0), (1.0, 10.0), (10.0, 100.0), (100.0, np.inf)))
+        assert math.sqrt(total) == pytest.approx(res.rms[name], rel=1e-4), name
+    fig = res.plot()
+    assert len(fig.axes[0].get_lines()) == 4
+    with pytest.raises(InputError, match="no spectrum"):
+        res.psd("elevator", [1.0])

@@ -37,6 +37,25 @@ class GustResponse:
     rms: dict
     units: dict
     notes: tuple = field(default_factory=tuple)
+    systems: dict = field(default_factory=dict, repr=False, compare=False)  # output -> (A, B, c) augmented
+
+    def psd(self, output: str, omega) -> np.ndarray:
+        """One-sided power spectral density of ``output`` [unit^2/(rad/s)] at the circular
+        frequencies ``omega`` [rad/s]; its integral over 0..inf is the squared RMS."""
+        if output not in self.systems:
+            known = sorted(self.systems)
+            raise InputError(f"no spectrum of {output!r}: outputs with a stationary response are {known}")
+        A, B, c = self.systems[output]
+        w = np.atleast_1d(np.asarray(omega, dtype=float))
+        eye = np.eye(A.shape[0])
+        H = np.array([c @ np.linalg.solve(1j * wk * eye - A, B) for wk in w])   # (n_w, n_noise)
+        return np.sum(np.abs(H) ** 2, axis=-1) / math.pi
+
+    def plot(self, outputs=("nz", "alpha", "beta", "phi"), ax=None):
+        """Spectra of ``outputs`` (those with a stationary response) on log axes (matplotlib)."""
+        from ._gust_plots import plot_gust_spectra
+
+        return plot_gust_spectra(self, outputs, ax=ax)
 
     def to_dict(self) -> dict:
         p = self.params
@@ -52,11 +71,9 @@ def _key(name: str, unit: str) -> str:
     return name if unit in ("1", "") else f"{name}_{unit.replace('/', '_')}"
 
 
-def covariance_rms(model, gust_inputs, params: DrydenParameters, airspeed: float, span: float) -> dict:
-    """RMS [output units] of every output of the linear ``model`` whose inputs named in
-    ``gust_inputs`` are driven by Dryden turbulence ``params`` at ``airspeed`` [m/s]."""
-    from scipy.linalg import solve_continuous_lyapunov
-
+def _augmented(model, gust_inputs, params: DrydenParameters, airspeed: float, span: float):
+    """(A, B, C) of ``model`` with the Dryden filters driving its inputs ``gust_inputs``:
+    states [x; x_g], unit-intensity white-noise inputs, the model's outputs."""
     eig = np.linalg.eigvals(model.A)
     if np.any(eig.real >= 0.0):
         worst = eig[np.argmax(eig.real)]
@@ -69,8 +86,17 @@ def covariance_rms(model, gust_inputs, params: DrydenParameters, airspeed: float
     n, m = model.A.shape[0], Ag.shape[0]
     A = np.block([[model.A, G], [np.zeros((m, n)), Ag]])
     B = np.vstack([np.zeros((n, Bg.shape[1])), Bg])
-    P = solve_continuous_lyapunov(A, -B @ B.T)
     C = np.hstack([model.C, model.D[:, cols] @ Cg[rows]])
+    return A, B, C
+
+
+def covariance_rms(model, gust_inputs, params: DrydenParameters, airspeed: float, span: float) -> dict:
+    """RMS [output units] of every output of the linear ``model`` whose inputs named in
+    ``gust_inputs`` are driven by Dryden turbulence ``params`` at ``airspeed`` [m/s]."""
+    from scipy.linalg import solve_continuous_lyapunov
+
+    A, B, C = _augmented(model, gust_inputs, params, airspeed, span)
+    P = solve_continuous_lyapunov(A, -B @ B.T)
     var = np.clip(np.diag(C @ P @ C.T), 0.0, None)
     return {name: float(math.sqrt(v)) for name, v in zip(model.output_names, var)}
 
@@ -101,7 +127,7 @@ def gust_response(aircraft, condition: str | None = None, *, severity: str = "mo
     if coupling.warning:
         notes.append(coupling.warning)
     V, b = cond.flight.airspeed, aircraft.geometry.span
-    rms, units = {}, {}
+    rms, units, systems = {}, {}, {}
     for model, gusts in ((lon, LONGITUDINAL_GUSTS), (lat, LATERAL_GUSTS)):
         units.update({n: u for n, u in zip(model.output_names, model.output_units)})
         try:
@@ -109,6 +135,9 @@ def gust_response(aircraft, condition: str | None = None, *, severity: str = "mo
         except InputError as exc:   # an unstable mode (e.g. the spiral): no stationary RMS on this axis
             rms.update(dict.fromkeys(model.output_names))
             notes.append(str(exc))
+            continue
+        A, B, C = _augmented(model, gusts, params, V, b)
+        systems.update({name: (A, B, C[i]) for i, name in enumerate(model.output_names)})
     notes.append("linear small-perturbation response (covariance analysis), decoupled axes, body-axis gusts, "
                  "controls fixed")
-    return GustResponse(aircraft.id or aircraft.name, cond.name, params, V, rms, units, tuple(notes))
+    return GustResponse(aircraft.id or aircraft.name, cond.name, params, V, rms, units, tuple(notes), systems)

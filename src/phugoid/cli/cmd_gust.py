@@ -12,6 +12,7 @@ def register(sub) -> None:
                    help="turbulence severity (default moderate)")
     p.add_argument("--height", metavar="H",
                    help="height above the ground with its unit (default: the condition's altitude)")
+    p.add_argument("--plot", metavar="FILE.png", help="save the spectra of nz, alpha, beta and phi to FILE.png")
     p.add_argument("--json", action="store_true", help="print JSON (SI units in the keys)")
     p.set_defaults(func=run)
 
@@ -24,6 +25,11 @@ def run(args) -> int:
     ac = load_aircraft(args.aircraft)
     height = quantity_arg(args.height, "length", "--height") if args.height else None
     res = gust_response(ac, args.condition, severity=args.severity, height=height)
+    if args.plot:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        res.plot().savefig(args.plot, dpi=110)
     if args.json:
         print_json(res.to_dict())
         return 0
@@ -43,4 +49,6 @@ def run(args) -> int:
     print(table(rows, ("output", "RMS", "unit")))
     for note in res.notes:
         print(f"  note: {note}")
+    if args.plot:
+        print(f"wrote {args.plot}")
     return 0
