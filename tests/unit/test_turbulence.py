@@ -213,3 +213,22 @@ def test_independent_realizations_follow_their_trajectories_in_a_batch():
         fields(0.0, np.zeros((2, 3)), np.ones((2, 3)))
     with pytest.raises(InputError, match="realizations"):
         DrydenTurbulence(params, V, 10.0, 1.0, realizations=0)
+
+
+def test_gust_rates_are_the_air_rotation_of_the_gust_gradients():
+    # q_g = -dw_g/dx and r_g = dv_g/dx, filtered by 1/(1 + T s) (T = 4b/(pi V), 3b/(pi V)), with
+    # d/dx = (1/V) d/dt along the frozen field (module doc: the point-velocity argument, Etkin's
+    # definitions). Rebuilt here from the generated w_g, v_g by an independent discretization
+    # (Tustin filter of the finite difference) and compared over the record.
+    from scipy.signal import bilinear, lfilter
+
+    V, b = 60.0, 11.0
+    field = DrydenTurbulence(mil_f_8785c_parameters(300.0, "moderate"), V, b, 200.0, dt=0.002, seed=9)
+    h = field.dt
+    for comp, rate, T, sign in ((2, 1, 4 * b / (math.pi * V), -1.0), (1, 2, 3 * b / (math.pi * V), 1.0)):
+        bz, az = bilinear([1.0, 0.0], [T, 1.0], fs=1 / h)             # s / (1 + T s)
+        rebuilt = sign / V * lfilter(bz, az, field.velocity[:, comp])
+        k = int(5 * T / h)                                              # past the filter's start
+        got = field.rates[k:, rate]
+        err = np.sqrt(np.mean((rebuilt[k:] - got) ** 2)) / np.std(got)
+        assert err < 0.05, (rate, err)

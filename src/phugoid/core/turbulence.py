@@ -7,12 +7,17 @@ spatial frequency Omega = omega / V; one-sided spectra, each integrating to its 
     Phi_u(Omega) = sigma_u^2 (2 L_u / pi) / (1 + (L_u Omega)^2)
     Phi_v(Omega) = sigma_v^2 (L_v / pi) (1 + 3 (L_v Omega)^2) / (1 + (L_v Omega)^2)^2     (w alike)
     Phi_p(Omega) = sigma_w^2 / L_w * 0.8 (pi L_w / (4 b))^(1/3) / (1 + (4 b Omega / pi)^2)
-    q_g = (s / V) / (1 + 4 b s / (pi V)) w_g,     r_g = -(s / V) / (1 + 3 b s / (pi V)) v_g
+    q_g = -(s / V) / (1 + 4 b s / (pi V)) w_g,     r_g = (s / V) / (1 + 3 b s / (pi V)) v_g
 
-(the q_g, r_g signs of MIL-HDBK-1797; ``b`` the wing span). The gust velocities and rates
-are along the body axes (the airplane flies along its x axis through the field), in the
-sense of a velocity of the air: they are subtracted from the airplane's air-relative
-velocity and body rates.
+(``b`` the wing span). The gust velocities and rates are along the body axes (the airplane
+flies along its x axis through the field), in the sense of a velocity and a rotation of the
+air: they are subtracted from the airplane's air-relative velocity and body rates. The
+signs of q_g and r_g follow from that: at a point x_b ahead of the CG a body pitch rate q
+adds -q x_b to the vertical velocity and a gust gradient adds dw_g/dx x_b to the air's, so
+the air-relative pitch rate is q - q_g with q_g = -dw_g/dx; likewise r_g = dv_g/dx (Etkin's
+p_g = dw_g/dy, q_g = -dw_g/dx, r_g = dv_g/dx), and in the frozen field d/dx = (1/V) d/dt.
+MIL-F-8785C writes the rate filters with a +/- sign; with this convention they are the
+signs above (those of MIL-HDBK-1797B).
 
 Scale lengths and intensities (MIL-F-8785C 3.7.2.1, 3.7.2.2, Figs. 7, 10, 11; h in ft):
 
@@ -173,13 +178,13 @@ def dryden_filters(params: DrydenParameters, airspeed: float, span: float):
     C[1] = dryden2(1, Tv, params.sigma_v, 1)
     C[2] = dryden2(3, Tw, params.sigma_w, 2)
     C[3] = first(5, Tp, sigma_p, 3)
-    # q = (s/V)/(1 + Tq s) w = (w - zq)/(V Tq), zq' = (w - zq)/Tq;  r = -(v - zr)/(V Tr)
+    # q = -(s/V)/(1 + Tq s) w = -(w - zq)/(V Tq), zq' = (w - zq)/Tq;  r = +(v - zr)/(V Tr)
     A[6] += C[2] / Tq
     A[6, 6] -= 1.0 / Tq
-    C[4] = (C[2] - np.eye(n)[6]) / (V * Tq)
+    C[4] = -(C[2] - np.eye(n)[6]) / (V * Tq)
     A[7] += C[1] / Tr
     A[7, 7] -= 1.0 / Tr
-    C[5] = -(C[1] - np.eye(n)[7]) / (V * Tr)
+    C[5] = (C[1] - np.eye(n)[7]) / (V * Tr)
     return A, B, C, sigma_p
 
 
