@@ -136,7 +136,8 @@ def test_unknown_turbulence_severity_is_an_argparse_error(capsys):
 def test_sea_level_condition_needs_a_turbulence_height(capsys):
     code, _, err = run(capsys, "navion", "--duration", "1", "--turbulence", "light")
     assert code != 0 and "--turbulence-height" in err
+    # (the condition is at 0 m: the default altitude floor would end the run at the first sink)
     code, out, err = run(capsys, "navion", "--duration", "1", "--turbulence", "light", "--turbulence-height",
-                         "500ft", "--json")
+                         "500ft", "--altitude-floor", "none", "--json")
     assert code == 0, err
     assert json.loads(out)["turbulence"] == "light"
