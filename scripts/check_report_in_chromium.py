@@ -96,9 +96,18 @@ def check(report: Path, *, chromium: str, expected: tuple[str, ...], screenshot:
     if found["images_expected"] >= 0 and found["images_expected"] != dom.images:
         failures.append(f"{dom.images} <img> in the DOM, the report says {found['images_expected']}")
     if screenshot is not None:
-        target = url + (f"#{fragment}" if fragment else "")
-        shot = _run(chromium, [f"--window-size={width},{height}", "--virtual-time-budget=15000",
-                               f"--screenshot={screenshot.resolve()}", target], timeout)
+        with tempfile.TemporaryDirectory(prefix="phugoid-shot-") as tmp:
+            target = url
+            if fragment:
+                # headless Chromium paints nothing after scrolling to a #fragment of a long page, so
+                # the screenshot is of a copy that shows the header, the navigation and that section
+                page = report.read_text(encoding="utf-8").replace(
+                    "</head>", f"<style>main > section:not(#{fragment}) {{ display: none; }}</style></head>", 1)
+                copy = Path(tmp) / report.name
+                copy.write_text(page, encoding="utf-8")
+                target = copy.resolve().as_uri()
+            shot = _run(chromium, [f"--window-size={width},{height}", "--virtual-time-budget=15000",
+                                   f"--screenshot={screenshot.resolve()}", target], timeout)
         found["screenshot"] = str(screenshot)
         if shot.returncode != 0 or not screenshot.exists() or screenshot.stat().st_size == 0:
             failures.append(f"screenshot failed (exit {shot.returncode}): {shot.stderr.strip()[-500:]}")
