@@ -51,7 +51,8 @@ __all__ = [
 ]
 
 
-def _vec3(name: str, x) -> np.ndarray:
+def as_vectors3(name: str, x) -> np.ndarray:
+    """``x`` as a float array of shape (..., 3); an InputError naming ``name`` otherwise."""
     a = np.asarray(x, dtype=float)
     if a.ndim < 1 or a.shape[-1] != 3:
         raise InputError(f"{name} must have shape (..., 3), got shape {a.shape}; "
@@ -200,7 +201,7 @@ class EllipsoidalEarth:
         is in (-pi, pi]; on the spin axis it is 0. The centre of the Earth has no
         geodetic coordinates: :class:`InputError`.
         """
-        r = _vec3("r_ecef", r_ecef)
+        r = as_vectors3("r_ecef", r_ecef)
         x, y, z = r[..., 0], r[..., 1], r[..., 2]
         p = np.hypot(x, y)
         if np.any((p == 0.0) & (z == 0.0)):
@@ -295,7 +296,7 @@ class FlatEarth:
 
     def geodetic_from_ecef(self, r_ecef) -> tuple:
         """``(latitude, longitude, height)`` of ``[north, east, down]`` [m]."""
-        r = _vec3("r_ecef", r_ecef)
+        r = as_vectors3("r_ecef", r_ecef)
         lat = self.origin_latitude + r[..., 0] / self.radius
         lon = self.origin_longitude + r[..., 1] / (self.radius * np.cos(self.origin_latitude))
         return lat[()], lon[()], (-r[..., 2])[()]

@@ -43,6 +43,7 @@ import numpy as np
 
 from ..constants import WGS84_A, WGS84_C20, WGS84_GM, WGS84_J2
 from ..errors import InputError, check_finite
+from .earth import as_vectors3  # the shared (..., 3) array check
 from .gravity import ConstantGravity
 
 __all__ = [
@@ -54,13 +55,6 @@ __all__ = [
     "WGS84_J2",
     "apparent_gravity",
 ]
-
-
-def _vec3(name: str, x) -> np.ndarray:
-    a = np.asarray(x, dtype=float)
-    if a.ndim < 1 or a.shape[-1] != 3:
-        raise InputError(f"{name} must have shape (..., 3), got shape {a.shape}")
-    return a
 
 
 def _radius(r: np.ndarray, model: str) -> np.ndarray:
@@ -90,7 +84,7 @@ class InverseSquareGravity:
                                                     fix="Give GM in m^3/s^2 (WGS-84: 3.986004418e14)."))
 
     def gravitation(self, r_ecef) -> np.ndarray:
-        r = _vec3("r_ecef", r_ecef)
+        r = as_vectors3("r_ecef", r_ecef)
         rr = _radius(r, "InverseSquareGravity")
         return -self.mu * r / (rr**3)[..., None]
 
@@ -121,7 +115,7 @@ class J2Gravity:
         object.__setattr__(self, "j2", check_finite("gravity j2", self.j2))
 
     def gravitation(self, r_ecef) -> np.ndarray:
-        r = _vec3("r_ecef", r_ecef)
+        r = as_vectors3("r_ecef", r_ecef)
         r2 = np.sum(r * r, axis=-1)
         if np.any(r2 == 0.0):
             _radius(r, "J2Gravity")
@@ -146,7 +140,7 @@ class FlatEarthGravity:
     model: object = ConstantGravity()
 
     def gravitation(self, r_ecef) -> np.ndarray:
-        r = _vec3("r_ecef", r_ecef)
+        r = as_vectors3("r_ecef", r_ecef)
         g = np.asarray(self.model(-r[..., 2]), dtype=float)
         out = np.zeros(r.shape)
         out[..., 2] = g
@@ -159,7 +153,7 @@ def apparent_gravity(gravity: VectorGravity, r_ecef, rotation_rate: float) -> np
     ``g_app = g - omega x (omega x r)`` with ``omega = [0, 0, rotation_rate]``
     [rad/s] about ECEF z; ``r_ecef`` (..., 3) [m].
     """
-    r = _vec3("r_ecef", r_ecef)
+    r = as_vectors3("r_ecef", r_ecef)
     w2 = rotation_rate * rotation_rate
     centrifugal = np.zeros(r.shape)
     centrifugal[..., 0] = w2 * r[..., 0]
