@@ -71,6 +71,12 @@ SPECS = {
 LOCAL_SETS = ROOT / "scripts" / "published_sets.json"  # published sets the shared file does not hold
 
 
+def component_file(aircraft_id: str) -> Path:
+    """scripts/aircraft_components/<file>.toml of a built-in aircraft (``components`` of its spec)."""
+    spec = next(s for s in SPECS.values() if s["id"] == aircraft_id)
+    return ROOT / "scripts" / "aircraft_components" / f"{spec.get('components', aircraft_id)}.toml"
+
+
 def stability_axis_inertia(inp: dict) -> dict:
     """Ixx, Iyy, Izz, Ixz [slug ft^2] in stability axes: the given ones, or Roskam's body-axis
     values (Ixx_B ...) rotated by alpha1 (MassProperties.in_stability_axes)."""
@@ -173,7 +179,7 @@ def write(entry: dict) -> tuple[str, str]:
                   "there: on the CG's horizontal plane",
                   "engines = [", *[f'  ["0 ft", "{f * half:.4g} ft", "0 ft"],' for f in spec["engines_semi_span"]],
                   "]", ""]
-    components = ROOT / "scripts" / "aircraft_components" / f"{spec.get('components', spec['id'])}.toml"
+    components = component_file(spec["id"])
     if components.exists():
         lines += ["", components.read_text(encoding="utf-8")]
     return spec["id"], "\n".join(lines)

@@ -22,6 +22,8 @@ from phugoid.aero.estimation import estimate_aircraft
 from phugoid.io.aircraft_file import load_aircraft
 from phugoid.io.geometry_file import read_component_geometry
 
+from build_aircraft_database import component_file  # scripts/ is on the path when run as a script
+
 ROOT = Path(__file__).resolve().parents[1]
 AIRCRAFT = ("cessna-182", "navion", "b747-200-fc2", "learjet-24", "b747-200-fc3")
 DERIVATIVES = ("CL_alpha", "Cm_alpha", "CL_q", "Cm_q", "CL_alphadot", "Cm_alphadot", "CL_u", "CD1", "CD_alpha",
@@ -32,18 +34,10 @@ POSITIONS = {"x_le", "z", "z_root"}
 SPAN_FRACTIONS = {"inner", "outer"}
 
 
-def component_source(ac_id: str) -> Path:
-    """The component file of a built-in aircraft, as scripts/build_aircraft_database.py maps it."""
-    from build_aircraft_database import SPECS  # scripts/ is on the path when run as a script
-
-    spec = next(s for s in SPECS.values() if s["id"] == ac_id)
-    return ROOT / "scripts" / "aircraft_components" / f"{spec.get('components', ac_id)}.toml"
-
-
 def uncertain_inputs(ac_id: str) -> list[tuple[str, ...]]:
     """Key paths of the E and D-fit values of a component file."""
     paths, section = [], ()
-    for line in component_source(ac_id).read_text().splitlines():
+    for line in component_file(ac_id).read_text().splitlines():
         head = re.match(r"\s*\[components\.?([\w.]*)\]", line)
         if head:
             section = tuple(p for p in head.group(1).split(".") if p)
@@ -79,7 +73,7 @@ def main() -> None:
         ac = load_aircraft(ac_id)
         est = estimate_aircraft(ac).derivatives
         results[ac_id] = (est, ac.condition().derivatives)
-        source = tomllib.loads(component_source(ac_id).read_text())["components"]
+        source = tomllib.loads(component_file(ac_id).read_text())["components"]
         body = float(source["fuselage"]["length"].split()[0])
         sums = dict.fromkeys(DERIVATIVES, 0.0)
         for path in uncertain_inputs(ac_id):

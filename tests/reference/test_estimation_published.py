@@ -24,7 +24,6 @@ from __future__ import annotations
 import math
 import re
 import tomllib
-from pathlib import Path
 
 import pytest
 
@@ -32,17 +31,10 @@ from phugoid.aero.estimation import component_geometry, estimate_aircraft
 from phugoid.io.aircraft_file import load_aircraft
 from phugoid.io.geometry_file import read_component_geometry
 from phugoid.units import FT
+from scripts.build_aircraft_database import component_file  # the generator's id -> component file map
 
 AIRCRAFT = ("cessna-182", "navion", "b747-200-fc2", "learjet-24")
-COMPONENT_SOURCES = Path(__file__).resolve().parents[2] / "scripts" / "aircraft_components"
 
-
-def component_source(ac_id: str) -> Path:
-    """scripts/aircraft_components/<file>.toml of a built-in aircraft (as the generator maps it)."""
-    from scripts.build_aircraft_database import SPECS
-
-    spec = next(s for s in SPECS.values() if s["id"] == ac_id)
-    return COMPONENT_SOURCES / f"{spec.get('components', ac_id)}.toml"
 
 #: relative error bands |estimate/published - 1| (docs/estimation-accuracy.md, "Why these bands")
 BANDS = {"CL_alpha": 0.20, "Cm_alpha": 0.65, "Cm_q": 0.55, "CL_alphadot": 0.70, "CL_de": 0.55, "Cm_de": 0.45,
@@ -80,7 +72,7 @@ def results():
 def test_every_geometry_input_states_its_provenance(ac_id):
     # each value line of the component source carries P, D, D-fit or E (settings excepted)
     settings = {"type", "count", "position", "sweep_chord"}
-    for line in component_source(ac_id).read_text(encoding="utf-8").splitlines():
+    for line in component_file(ac_id).read_text(encoding="utf-8").splitlines():
         key = line.split("=", 1)[0].strip()
         if "=" in line and not line.lstrip().startswith("#") and key not in settings:
             assert PROVENANCE.search(line), line
@@ -89,7 +81,7 @@ def test_every_geometry_input_states_its_provenance(ac_id):
 @pytest.mark.parametrize("ac_id", AIRCRAFT)
 def test_built_in_files_carry_the_current_component_sources(ac_id):
     # guards against editing scripts/aircraft_components without rerunning the generator
-    source = tomllib.loads(component_source(ac_id).read_text(encoding="utf-8"))["components"]
+    source = tomllib.loads(component_file(ac_id).read_text(encoding="utf-8"))["components"]
     built = component_geometry(load_aircraft(ac_id))
     assert read_component_geometry(source, ac_id) == built
 
@@ -158,7 +150,7 @@ def test_deck_inputs_are_those_derived_from_the_deck(ac_id, deck):
     from scripts.datcom_deck_geometry import derive
 
     ref = derive(deck)
-    comp = tomllib.loads(component_source(ac_id).read_text(encoding="utf-8"))["components"]
+    comp = tomllib.loads(component_file(ac_id).read_text(encoding="utf-8"))["components"]
     pairs = {("wing", "taper_ratio"): "wing.taper", ("horizontal_tail", "span"): "ht.span_ft",
              ("horizontal_tail", "taper_ratio"): "ht.taper", ("vertical_tail", "span"): "vt.exposed_span_ft",
              ("vertical_tail", "taper_ratio"): "vt.taper", ("vertical_tail", "z_root"): "vt.z_root_ft",

@@ -93,12 +93,16 @@ def _augmented(model, gust_inputs, params: DrydenParameters, airspeed: float, sp
 def covariance_rms(model, gust_inputs, params: DrydenParameters, airspeed: float, span: float) -> dict:
     """RMS [output units] of every output of the linear ``model`` whose inputs named in
     ``gust_inputs`` are driven by Dryden turbulence ``params`` at ``airspeed`` [m/s]."""
+    return _stationary_rms(*_augmented(model, gust_inputs, params, airspeed, span), model.output_names)
+
+
+def _stationary_rms(A, B, C, names) -> dict:
+    """RMS of the outputs ``C x`` of ``x' = A x + B eta`` (unit white noise), by Lyapunov."""
     from scipy.linalg import solve_continuous_lyapunov
 
-    A, B, C = _augmented(model, gust_inputs, params, airspeed, span)
     P = solve_continuous_lyapunov(A, -B @ B.T)
     var = np.clip(np.diag(C @ P @ C.T), 0.0, None)
-    return {name: float(math.sqrt(v)) for name, v in zip(model.output_names, var)}
+    return {name: float(math.sqrt(v)) for name, v in zip(names, var)}
 
 
 def gust_response(aircraft, condition: str | None = None, *, severity: str = "moderate",
@@ -131,12 +135,12 @@ def gust_response(aircraft, condition: str | None = None, *, severity: str = "mo
     for model, gusts in ((lon, LONGITUDINAL_GUSTS), (lat, LATERAL_GUSTS)):
         units.update({n: u for n, u in zip(model.output_names, model.output_units)})
         try:
-            rms.update(covariance_rms(model, gusts, params, V, b))
+            A, B, C = _augmented(model, gusts, params, V, b)
         except InputError as exc:   # an unstable mode (e.g. the spiral): no stationary RMS on this axis
             rms.update(dict.fromkeys(model.output_names))
             notes.append(str(exc))
             continue
-        A, B, C = _augmented(model, gusts, params, V, b)
+        rms.update(_stationary_rms(A, B, C, model.output_names))
         systems.update({name: (A, B, C[i]) for i, name in enumerate(model.output_names)})
     notes.append("linear small-perturbation response (covariance analysis), decoupled axes, body-axis gusts, "
                  "controls fixed")

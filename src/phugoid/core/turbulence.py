@@ -46,10 +46,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError, check_finite
+from ..units import FT, KT
 from .wind import GustSample, frozen_vector3
-
-FT = 0.3048
-KT = 1852.0 / 3600.0
 
 #: MIL-F-8785C Fig. 7, turbulence intensity sigma [ft/s] against altitude [ft] for the
 #: probability-of-exceedance curves; as transcribed in JSBSim's FGWinds (src/models/
